@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.20)
+project(vedo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(VEDO_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(VEDO_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+option(VEDO_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(VEDO_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/vedo/plugins)
+set(VEDO_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/vedo/plugins)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Warnings are errors in the project's own code.
+set(VEDO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
+set(VEDO_OPT_FLAGS)
+if(VEDO_NATIVE)
+  list(APPEND VEDO_OPT_FLAGS -march=native)
+endif()
+if(VEDO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/VedoPlugin.cmake)
+
+if(VEDO_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+endif()
+
+# vedo_plugin_tests(<plugin>): the plugin's tests/*.cpp as one Catch2
+# executable linked to the plugin's classes (<plugin>-impl) and the host library.
+function(vedo_plugin_tests name)
+  if(NOT VEDO_BUILD_TESTS)
+    return()
+  endif()
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(test-plugin-${name} ${_src} ${PROJECT_SOURCE_DIR}/tests/support/main.cpp)
+  target_link_libraries(test-plugin-${name} PRIVATE ${name}-impl vedo-host Catch2::Catch2)
+  target_include_directories(test-plugin-${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_options(test-plugin-${name} PRIVATE ${VEDO_WARNINGS})
+  target_compile_definitions(test-plugin-${name} PRIVATE
+    VEDO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VEDO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(test-plugin-${name} ${name})
+  catch_discover_tests(test-plugin-${name} TEST_PREFIX "plugin ${name}: " PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(sdk)
+add_subdirectory(host)
+add_subdirectory(plugins)
+if(VEDO_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,29 @@
+// The paper's Assembler: builds the kernel instances of a Simulation from a
+// DOWorld through the registries (shapes, motion laws, detectors, solvers),
+// validating every name and parameter against what plugins declared.
+#pragma once
+
+#include "vedo/DOWorld.hpp"
+#include "vedo/Registry.hpp"
+#include "vedo/SimMediator.hpp"
+#include "vedo/Simulation.hpp"
+#include <memory>
+
+namespace vedo {
+
+struct Assembly {
+  std::unique_ptr<Simulation> simulation;
+  std::unique_ptr<SimMediator> mediator;
+};
+
+// Throws InputError naming the scenario location on any invalid input.
+Assembly assemble(const DOWorld& world, const Registry& registry);
+
+// Only the checks (`vedo-sim check`): every name and parameter, no bodies made.
+void validate(const DOWorld& world, const Registry& registry);
+
+// Registers the kernel's own motion laws (mobile, fixed, prescribed) and the
+// explicit mediator. Called by the host before loading plugins.
+void registerBuiltins(Registry& registry);
+
+} // namespace vedo

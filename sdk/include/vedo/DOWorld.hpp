@@ -1,0 +1,86 @@
+// What the scenario describes (the paper's DOWorld and its four parts). Plain
+// data with source locations: the host reads it from YAML, the Assembler
+// turns it into a Simulation through the registries.
+#pragma once
+
+#include "vedo/Params.hpp"
+#include <array>
+#include <string>
+#include <vector>
+
+namespace vedo {
+
+struct FieldSpec {
+  std::string type; // "gravity" or "acceleration" (any uniform field: centrifugal, ...)
+  Vec3 acceleration = Vec3::Zero();
+  SourceLoc loc;
+};
+
+struct SystemParameter {
+  Scalar dt = 0;
+  Scalar endTime = 0;
+  std::string outputFile;
+  Scalar outputEvery = 0; // simulated seconds between outputs
+  std::vector<FieldSpec> fields;
+  std::string mediator = "explicit";
+  RawParams mediatorParams;
+  Scalar skin = -1;        // neighbour skin; < 0: 0.2 x smallest radius
+  std::uint64_t seed = 1;  // for stochastic motion laws and generators
+  Scalar maxOverlapRatio = 0.5; // stop when overlap / radius exceeds this
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3 boxLo = Vec3::Zero(), boxHi = Vec3::Zero(); // the periodic cell
+  int sortEvery = 1; // Morton re-sort every k-th neighbour rebuild (0: never)
+  SourceLoc loc, dtLoc, endLoc, outputLoc, periodicLoc;
+};
+
+struct DOModel {
+  std::string name;
+  std::string shape;
+  RawParams shapeParams;
+  Scalar density = 0;
+  std::string behavior = "mobile";
+  RawParams behaviorParams;
+  std::string group;
+  SourceLoc loc, shapeLoc, densityLoc, behaviorLoc, groupLoc;
+};
+
+struct DOStatus {
+  std::uint32_t model = 0;
+  BodyId id = 0; // 0: assigned in order
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Quat orientation = Quat::Identity();
+  Vec3 angularVelocity = Vec3::Zero();
+  SourceLoc loc;
+};
+
+struct BondRule {
+  enum class Kind { None, InitialNeighbours, List } kind = Kind::None;
+  Scalar tolerance = 0; // InitialNeighbours: gap below which a bond is made
+  std::vector<std::pair<BodyId, BodyId>> pairs; // List
+  SourceLoc loc;
+};
+
+struct IactModel {
+  std::string groupA, groupB;
+  std::string solver;
+  RawParams params;
+  std::string detector; // empty: the registered default for each shape pair
+  BondRule bonds;
+  SourceLoc loc, solverLoc, paramsLoc, detectorLoc;
+};
+
+struct DOWorld {
+  std::string file; // scenario path, for messages
+  std::string text; // the whole scenario, embedded in the output
+  std::vector<std::string> plugins;
+  SystemParameter system;
+  std::vector<DOModel> models;
+  std::vector<DOStatus> bodies;
+  std::vector<IactModel> interactions;
+  // Group names in order of first use by a model.
+  std::vector<std::string> groups() const;
+  int modelIndex(const std::string& name) const; // -1 if absent
+};
+
+} // namespace vedo

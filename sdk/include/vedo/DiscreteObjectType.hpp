@@ -1,0 +1,42 @@
+// A shape of discrete object, registered by a shape plugin under its name
+// ("sphere", "plate", ...). It is the paper's DOFactory: it turns a DOModel's
+// shape attributes into a row of the shape table and mass properties, and it
+// answers the geometric questions the broad phase asks of large bodies.
+#pragma once
+
+#include "vedo/Bodies.hpp"
+#include "vedo/Params.hpp"
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vedo {
+
+struct MassProperties {
+  Scalar volume = 0;          // 0 or infinity for surfaces and unbounded bodies
+  Vec3 inertiaPerMass = Vec3::Zero(); // principal moments / mass, body frame
+  Scalar boundingRadius = 0;  // about the centre of mass; infinity if unbounded
+  bool finite = true;         // false: the body can only be fixed or prescribed
+};
+
+class DiscreteObjectType {
+public:
+  virtual ~DiscreteObjectType() = default;
+  // The row stored for a body of this shape; the layout is the plugin's own.
+  virtual std::vector<Scalar> shapeRow(const Params& p) const = 0;
+  virtual MassProperties massProperties(const Scalar* row) const = 0;
+  // Lower bound of the distance from world point p to the body's surface
+  // (negative inside). The broad phase pairs a small body with a large one
+  // when this is below the small body's radius plus the search margin.
+  virtual Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
+                                 const Vec3& p) const = 0;
+  // Axis-aligned bounding box, for the domain extent; infinite entries allowed.
+  virtual void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo,
+                      Vec3& hi) const;
+  // A size per body for output and glyphs (the radius for spheres).
+  virtual Scalar displaySize(const Scalar* row) const { return row[0]; }
+  // Names of the row's entries, for the HDF5 static table.
+  virtual std::vector<std::string> rowNames() const = 0;
+};
+
+} // namespace vedo

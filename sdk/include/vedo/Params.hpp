@@ -1,0 +1,76 @@
+// Declared parameters of everything a plugin registers. The declaration
+// documents the name (`vedo-sim plugins`) and lets the kernel reject unknown
+// or out-of-range values with the allowed range in the message.
+#pragma once
+
+#include "vedo/Types.hpp"
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vedo {
+
+enum class ParamKind { Scalar, Vector, Text };
+
+struct ParamSpec {
+  std::string name;
+  ParamKind kind = ParamKind::Scalar;
+  std::string unit;        // SI unit, "-" for dimensionless
+  std::string description; // one line
+  bool required = false;
+  double defaultValue = 0.0;  // for Scalar
+  Vec3 defaultVector = Vec3::Zero();
+  std::string defaultText;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool minExclusive = false;
+  std::vector<std::string> choices; // for Text; empty = free text
+
+  std::string rangeText() const;
+};
+
+// Fluent helpers so that plugin code reads like a table.
+ParamSpec scalarParam(std::string name, std::string unit, double def, double min, double max,
+                      std::string description);
+ParamSpec requiredScalar(std::string name, std::string unit, double min, double max,
+                         std::string description);
+ParamSpec vectorParam(std::string name, std::string unit, Vec3 def, std::string description);
+ParamSpec textParam(std::string name, std::string def, std::vector<std::string> choices,
+                    std::string description);
+
+using ParamSpecs = std::vector<ParamSpec>;
+
+// A value as read from the scenario, before validation.
+struct RawParam {
+  ParamKind kind = ParamKind::Scalar;
+  double scalar = 0.0;
+  Vec3 vector = Vec3::Zero();
+  std::string text;
+  SourceLoc loc;
+};
+using RawParams = std::map<std::string, RawParam>;
+
+// Validated parameters: every declared name present (defaults filled in).
+class Params {
+public:
+  Params() = default;
+  // Checks raw against specs: unknown names, kinds, ranges, required ones.
+  // `where` locates the parameter block itself (for missing names).
+  static Params validate(const ParamSpecs& specs, const RawParams& raw, const SourceLoc& where,
+                         const std::string& owner);
+
+  double scalar(const std::string& name) const;
+  const Vec3& vector(const std::string& name) const;
+  const std::string& text(const std::string& name) const;
+  bool given(const std::string& name) const; // set explicitly in the scenario
+  SourceLoc loc(const std::string& name) const;
+
+private:
+  std::map<std::string, double> scalars_;
+  std::map<std::string, Vec3> vectors_;
+  std::map<std::string, std::string> texts_;
+  std::map<std::string, SourceLoc> given_;
+};
+
+} // namespace vedo

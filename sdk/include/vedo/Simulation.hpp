@@ -1,0 +1,108 @@
+// The running world: bodies, shapes, motion laws, interaction groups, time.
+// step() is the paper's Fig. 10 round: impacts, field forces, motion, contact
+// status refresh. Everything plugin-specific is reached through the
+// registries' products; the kernel names no concrete shape or law.
+#pragma once
+
+#include "vedo/BroadPhase.hpp"
+#include "vedo/DOWorld.hpp"
+#include "vedo/DiscreteObjectType.hpp"
+#include "vedo/InteractionGroup.hpp"
+#include "vedo/MotionLaw.hpp"
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vedo {
+
+struct Energies {
+  Scalar kineticTranslational = 0;
+  Scalar kineticRotational = 0;
+  Scalar potential = 0;      // in the uniform fields, relative to the origin
+  Scalar elastic = 0;        // stored in contacts and bonds
+  Scalar dissipated = 0;     // by contacts since the start
+  Scalar exchanged = 0;      // taken out by motion laws (drag, thermostat)
+  Scalar total() const { return kineticTranslational + kineticRotational + potential + elastic; }
+};
+
+struct ShapeKind {
+  std::string name;
+  std::unique_ptr<DiscreteObjectType> type;
+  ShapeTable table;
+};
+
+struct MotionKind { // one per DOModel
+  std::string law;
+  std::unique_ptr<MotionLaw> motion;
+  std::vector<Index> bodies; // current indices of the model's bodies
+};
+
+struct StepTimers { // seconds, accumulated
+  double detectSolve = 0, motion = 0, neighbours = 0;
+};
+
+class Simulation {
+public:
+  Simulation();
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Fig. 10: one round.
+  void step();
+  // Called once after assembly: neighbour lists and impacts at t0.
+  void initialize();
+
+  // State.
+  BodyStore bodies;
+  std::vector<ShapeKind> shapes;
+  std::vector<MotionKind> motions;
+  std::vector<InteractionGroup> groups;
+  std::vector<std::string> groupNames, modelNames;
+  DOWorld world; // the description it was made from
+
+  Scalar time() const { return t_; }
+  std::uint64_t stepIndex() const { return step_; }
+  Scalar dt() const { return dt_; }
+  std::uint64_t totalSteps() const { return nSteps_; }
+  std::uint64_t outputInterval() const { return outEvery_; }
+  const Vec3& fieldAcceleration() const { return field_; }
+
+  Energies energies() const;
+  std::uint64_t contactCount() const;  // records handed to solvers at the last step
+  std::uint64_t pairCount() const;     // Interaction instances held (candidates + bonds)
+  std::uint64_t rebuilds() const { return broad_.rebuilds(); }
+  const StepTimers& timers() const { return timers_; }
+  int threads() const;
+  // Body index of each id (ids are dense from 1 after assembly).
+  Index indexOf(BodyId id) const;
+
+  // Set by the Assembler.
+  void configure(Scalar dt, std::uint64_t nSteps, std::uint64_t outEvery, const Vec3& field,
+                 std::uint64_t seed, Scalar skin, Scalar maxOverlapRatio, int sortEvery,
+                 const std::array<bool, 3>& periodic, const Vec3& boxLo, const Vec3& boxHi);
+
+  // Forces and impacts only (used by step and initialize).
+  void computeImpacts();
+  MotionContext motionContext() const;
+
+private:
+  void refreshNeighbours(bool force);
+  void checkHealth();
+  void rebuildIdMap();
+
+  BroadPhase broad_;
+  Scalar t_ = 0, dt_ = 0;
+  std::uint64_t step_ = 0, nSteps_ = 0, outEvery_ = 1, seed_ = 1;
+  Vec3 field_ = Vec3::Zero();
+  Scalar maxOverlapRatio_ = 0.5;
+  Scalar dissipated_ = 0;
+  Scalar worstOverlap_ = 0;
+  Index worstBody_ = kNoIndex;
+  std::vector<Index> idToIndex_;
+  StepTimers timers_;
+  struct ThreadScratch;
+  std::vector<std::unique_ptr<ThreadScratch>> scratch_;
+};
+
+} // namespace vedo
