@@ -1,0 +1,7 @@
+// The plugin's single entry point.
+#include "Registration.hpp"
+#include "vedo/Plugin.hpp"
+
+static void registerAll(vedo::Registrar& r) { vedo::laws::registerContactLaws(r); }
+
+VEDO_PLUGIN("contact-laws", "1.0.0", registerAll)
