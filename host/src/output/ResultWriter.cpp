@@ -1,0 +1,349 @@
+// Layout of a result file (format "vedo-results", version 1):
+//
+//   /meta     attributes: format, format_version, code_version, scenario (text),
+//             scenario_file, plugins, dt, created (UTC, ISO 8601), units, bodies
+//   /static   per body, in id order: id u64, model u32, group u32, shape u32,
+//             radius f64 (the shape's display size), diameter f64, mass f64;
+//             model_names, group_names, shape_names (strings);
+//             shapes/<name>/{id u64 [M], table f64 [M, stride]} with the
+//             shape's parameter rows of its M bodies, columns as an attribute
+//   /series   [T] per output step: step, time, kinetic_translational,
+//             kinetic_rotational, potential, elastic, dissipated, exchanged,
+//             total, contacts, pairs
+//   /frames   [T, N, 3] position, velocity, angular_velocity;
+//             [T, N, 4] orientation (w, x, y, z); row r is body /static/id[r]
+//
+// Every [T...] dataset has the same extent after each write: they are all
+// extended and written before the flush, and shrunk back if a write fails.
+#include "output/ResultWriter.hpp"
+
+#include "vedo/Simulation.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+namespace vedo::host {
+
+namespace {
+
+constexpr std::uint32_t kFormatVersion = 1;
+constexpr hsize_t kSeriesChunk = 1024;
+// ECOSYSTEM §1.3: ~16 k rows (384 KiB of Vec3) per chunk.
+constexpr hsize_t kFrameChunkRows = 16384;
+
+struct SeriesSpec {
+  const char* name;
+  const char* unit;
+  bool integer;
+};
+
+// The order of the values write() appends (see values below).
+const SeriesSpec kSeries[] = {
+    {"step", "-", true},
+    {"time", "s", false},
+    {"kinetic_translational", "J", false},
+    {"kinetic_rotational", "J", false},
+    {"potential", "J", false},
+    {"elastic", "J", false},
+    {"dissipated", "J", false},
+    {"exchanged", "J", false},
+    {"total", "J", false},
+    {"contacts", "-", true},
+    {"pairs", "-", true},
+};
+constexpr std::size_t kSeriesCount = sizeof kSeries / sizeof kSeries[0];
+
+std::string isoNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string sidecarPath(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
+    return path.substr(0, dot) + ".xmf";
+  }
+  return path + ".xmf";
+}
+
+std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// HDF5 link names cannot hold '/', and '.' alone means the group itself.
+std::string linkName(std::string s) {
+  std::replace(s.begin(), s.end(), '/', '_');
+  if (s.empty() || s == ".") s = "_" + s;
+  return s;
+}
+
+} // namespace
+
+ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
+                           const std::string& pluginsDescription, const ResultOptions& options)
+    : path_(path), xmfPath_(sidecarPath(path)), h5Name_(baseName(path)), options_(options) {
+  const BodyStore& b = sim.bodies;
+  n_ = b.size();
+  ids_ = b.id;
+  std::sort(ids_.begin(), ids_.end());
+  if (std::adjacent_find(ids_.begin(), ids_.end()) != ids_.end()) {
+    throw std::runtime_error("result output: body ids are not unique");
+  }
+  denseIds_ = true;
+  for (std::size_t r = 0; r < ids_.size(); ++r) denseIds_ = denseIds_ && ids_[r] == r + 1;
+
+  file_ = h5::File::create(path_);
+  writeMeta(sim, pluginsDescription);
+  writeStatic(sim);
+  createSeries();
+  // A file that is valid (and viewable) before the first frame.
+  flush();
+}
+
+ResultWriter::~ResultWriter() {
+  try {
+    close();
+  } catch (const std::exception& e) {
+    // A destructor must not throw; the data flushed before stays valid.
+    std::cerr << "vedo-sim: closing " << path_ << ": " << e.what() << "\n";
+  }
+}
+
+void ResultWriter::writeMeta(const Simulation& sim, const std::string& plugins) {
+  h5::Group meta = file_.createGroup("meta");
+  meta.setAttribute("format", "vedo-results");
+  meta.setAttribute("format_version", kFormatVersion);
+  meta.setAttribute("code_version", VEDO_VERSION);
+  meta.setAttribute("scenario", sim.world.text);
+  meta.setAttribute("scenario_file", sim.world.file);
+  meta.setAttribute("plugins", plugins);
+  meta.setAttribute("dt", double(sim.dt()));
+  meta.setAttribute("created", isoNow());
+  meta.setAttribute("units", "SI");
+  meta.setAttribute("bodies", std::uint64_t(n_));
+}
+
+void ResultWriter::writeStatic(const Simulation& sim) {
+  const BodyStore& b = sim.bodies;
+  mapRows(sim);
+  std::vector<std::uint32_t> model(n_), group(n_), shape(n_);
+  std::vector<double> radius(n_), diameter(n_), mass(n_);
+  for (std::size_t r = 0; r < n_; ++r) {
+    const Index k = rowIndex_[r];
+    model[r] = b.model[k];
+    group[r] = b.group[k];
+    shape[r] = b.shape[k];
+    mass[r] = b.mass[k];
+    double size = b.radius[k];
+    if (b.shape[k] < sim.shapes.size()) {
+      const ShapeKind& kind = sim.shapes[b.shape[k]];
+      if (kind.type && kind.table.stride > 0)
+        size = kind.type->displaySize(kind.table.row(b.shapeRow[k]));
+    }
+    radius[r] = size;
+    diameter[r] = 2 * size;
+  }
+
+  h5::Group st = file_.createGroup("static");
+  st.writeDataset("id", ids_);
+  st.writeDataset("model", model);
+  st.writeDataset("group", group);
+  st.writeDataset("shape", shape);
+  st.writeDataset("radius", radius).setAttribute("unit", "m");
+  st.writeDataset("diameter", diameter).setAttribute("unit", "m");
+  st.writeDataset("mass", mass).setAttribute("unit", "kg");
+  st.writeStrings("model_names", sim.modelNames);
+  st.writeStrings("group_names", sim.groupNames);
+  std::vector<std::string> shapeNames;
+  for (const ShapeKind& kind : sim.shapes) shapeNames.push_back(kind.name);
+  st.writeStrings("shape_names", shapeNames);
+
+  h5::Group shapes = st.createGroup("shapes");
+  for (std::size_t s = 0; s < sim.shapes.size(); ++s) {
+    const ShapeKind& kind = sim.shapes[s];
+    const std::size_t stride = kind.table.stride;
+    std::vector<BodyId> ids;
+    std::vector<double> table;
+    for (std::size_t r = 0; r < n_; ++r) {
+      const Index k = rowIndex_[r];
+      if (b.shape[k] != s) continue;
+      ids.push_back(ids_[r]);
+      const Scalar* row = kind.table.row(b.shapeRow[k]);
+      table.insert(table.end(), row, row + stride);
+    }
+    h5::Group g = shapes.createGroup(linkName(kind.name));
+    g.setAttribute("shape_index", std::uint32_t(s));
+    g.writeDataset("id", ids);
+    h5::Dataset t = g.writeDataset("table", table, {hsize_t(ids.size()), hsize_t(stride)});
+    t.setAttribute("columns", kind.type ? kind.type->rowNames() : std::vector<std::string>{});
+  }
+}
+
+void ResultWriter::createSeries() {
+  h5::Group series = file_.createGroup("series");
+  for (const SeriesSpec& s : kSeries) {
+    h5::Dataset d = s.integer ? series.createExtendible<std::uint64_t>(s.name, {}, {kSeriesChunk})
+                              : series.createExtendible<double>(s.name, {}, {kSeriesChunk});
+    d.setAttribute("unit", s.unit);
+    series_.push_back(std::move(d));
+  }
+
+  h5::Group frames = file_.createGroup("frames");
+  frames.setAttribute("row_order", "body id: row r is the body /static/id[r]");
+  h5::Compression c;
+  c.deflate = options_.deflate;
+  c.shuffle = options_.shuffle;
+  const hsize_t rows = std::max<hsize_t>(1, std::min<hsize_t>(n_, kFrameChunkRows));
+  // One frame per chunk: a frame is written once and never rewritten, and a
+  // reader of one step touches only that step's chunks.
+  position_ = frames.createExtendible<double>("position", {n_, 3}, {1, rows, 3}, c);
+  velocity_ = frames.createExtendible<double>("velocity", {n_, 3}, {1, rows, 3}, c);
+  angularVelocity_ = frames.createExtendible<double>("angular_velocity", {n_, 3}, {1, rows, 3}, c);
+  orientation_ = frames.createExtendible<double>("orientation", {n_, 4}, {1, rows, 4}, c);
+  position_.setAttribute("unit", "m");
+  velocity_.setAttribute("unit", "m/s");
+  angularVelocity_.setAttribute("unit", "rad/s");
+  orientation_.setAttribute("components", "w x y z");
+}
+
+void ResultWriter::mapRows(const Simulation& sim) {
+  const BodyStore& b = sim.bodies;
+  if (b.size() != n_) {
+    throw std::runtime_error("result output: the run has " + std::to_string(b.size()) +
+                             " bodies, the file was made for " + std::to_string(n_));
+  }
+  rowIndex_.assign(n_, kNoIndex);
+  for (std::size_t k = 0; k < n_; ++k) {
+    std::size_t r;
+    if (denseIds_) {
+      r = std::size_t(b.id[k] - 1); // wraps for id 0, caught below
+    } else {
+      auto it = std::lower_bound(ids_.begin(), ids_.end(), b.id[k]);
+      r = it != ids_.end() && *it == b.id[k] ? std::size_t(it - ids_.begin()) : n_;
+    }
+    if (r >= n_ || rowIndex_[r] != kNoIndex) {
+      throw std::runtime_error("result output: body id " + std::to_string(b.id[k]) +
+                               " was not in the run at its start, or is held twice");
+    }
+    rowIndex_[r] = Index(k);
+  }
+}
+
+void ResultWriter::write(const Simulation& sim) {
+  if (closed_) throw std::runtime_error("result output: " + path_ + " is closed");
+  mapRows(sim);
+  const BodyStore& b = sim.bodies;
+  const Energies e = sim.energies();
+  const double values[kSeriesCount] = {0,
+                                       sim.time(),
+                                       e.kineticTranslational,
+                                       e.kineticRotational,
+                                       e.potential,
+                                       e.elastic,
+                                       e.dissipated,
+                                       e.exchanged,
+                                       e.total(),
+                                       0,
+                                       0};
+  const std::uint64_t counts[3] = {sim.stepIndex(), sim.contactCount(), sim.pairCount()};
+
+  const std::uint64_t t = frames_.size();
+  try {
+    // Extend everything first, then write: the extents agree however far
+    // the writes got, and rollback() has one size to return to.
+    for (h5::Dataset& d : series_) d.resize(t + 1);
+    for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) {
+      d->resize(t + 1);
+    }
+    for (std::size_t s = 0, c = 0; s < kSeriesCount; ++s) {
+      if (kSeries[s].integer) {
+        series_[s].writeRows(t, 1, &counts[c++]);
+      } else {
+        series_[s].writeRows(t, 1, &values[s]);
+      }
+    }
+    const auto vec3 = [&](h5::Dataset& d, const std::vector<Vec3>& field) {
+      buf3_.resize(3 * n_);
+      for (std::size_t r = 0; r < n_; ++r) {
+        const Vec3& x = field[rowIndex_[r]];
+        buf3_[3 * r] = x.x();
+        buf3_[3 * r + 1] = x.y();
+        buf3_[3 * r + 2] = x.z();
+      }
+      d.writeRows(t, 1, buf3_.data());
+    };
+    vec3(position_, b.x);
+    vec3(velocity_, b.v);
+    vec3(angularVelocity_, b.w);
+    buf4_.resize(4 * n_);
+    for (std::size_t r = 0; r < n_; ++r) {
+      const Quat& q = b.q[rowIndex_[r]];
+      buf4_[4 * r] = q.w(); // Eigen stores x, y, z, w; the file says w first
+      buf4_[4 * r + 1] = q.x();
+      buf4_[4 * r + 2] = q.y();
+      buf4_[4 * r + 3] = q.z();
+    }
+    orientation_.writeRows(t, 1, buf4_.data());
+  } catch (...) {
+    rollback(t);
+    throw;
+  }
+  frames_.push_back({double(sim.time()), sim.stepIndex()});
+  if (options_.flushEachWrite) flush();
+}
+
+void ResultWriter::rollback(std::uint64_t frames) noexcept {
+  try {
+    for (h5::Dataset& d : series_) d.resize(frames);
+    for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) {
+      d->resize(frames);
+    }
+    file_.flush();
+  } catch (const std::exception& e) {
+    std::cerr << "vedo-sim: " << path_ << ": could not undo a failed write: " << e.what() << "\n";
+  }
+}
+
+void ResultWriter::flush() {
+  if (closed_) return;
+  file_.flush();
+  // Only after the HDF5 flush: the sidecar never names a frame the file on
+  // disk does not hold.
+  if (xmfFrames_ != frames_.size()) {
+    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_));
+    xmfFrames_ = frames_.size();
+  }
+}
+
+void ResultWriter::close() {
+  if (closed_) return;
+  std::exception_ptr error;
+  try {
+    flush();
+  } catch (...) {
+    error = std::current_exception();
+  }
+  closed_ = true;
+  series_.clear();
+  position_ = {};
+  velocity_ = {};
+  angularVelocity_ = {};
+  orientation_ = {};
+  try {
+    file_.close();
+  } catch (...) {
+    if (!error) error = std::current_exception();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+} // namespace vedo::host

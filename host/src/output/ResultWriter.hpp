@@ -1,0 +1,72 @@
+// The result file of a run: one HDF5 file with the run's description
+// (/meta), the per-body constants (/static), the scalar time series (/series)
+// and the body states per output step (/frames), plus an XDMF sidecar
+// (<basename>.xmf) for ParaView. Layout: docs in ResultWriter.cpp.
+//
+// Frames are always stored in body-id order, whatever order the kernel holds
+// the bodies in (it re-sorts them in space). What has been flushed stays
+// readable if the process is killed or a later write fails.
+#pragma once
+
+#include "output/H5File.hpp"
+#include "output/Xdmf.hpp"
+#include "vedo/Types.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vedo {
+class Simulation;
+}
+
+namespace vedo::host {
+
+struct ResultOptions {
+  int deflate = 1;            // zlib level for /frames; 0: uncompressed
+  bool shuffle = true;        // byte shuffle before deflate
+  bool flushEachWrite = true; // write() ends with flush()
+};
+
+class ResultWriter {
+public:
+  ResultWriter(const std::string& path, const vedo::Simulation& sim,
+               const std::string& pluginsDescription, const ResultOptions& options = {});
+  ~ResultWriter();
+  ResultWriter(const ResultWriter&) = delete;
+  ResultWriter& operator=(const ResultWriter&) = delete;
+
+  void write(const vedo::Simulation& sim); // one output step
+  void flush();                            // H5Fflush + rewrite the XDMF sidecar
+  void close();                            // idempotent; the destructor calls it
+
+  const std::string& path() const { return path_; }
+  const std::string& xdmfPath() const { return xmfPath_; }
+  std::uint64_t frames() const { return frames_.size(); }
+
+private:
+  void writeMeta(const vedo::Simulation& sim, const std::string& plugins);
+  void writeStatic(const vedo::Simulation& sim);
+  void createSeries();
+  // rowIndex_[r] = body index holding the r-th smallest id, now.
+  void mapRows(const vedo::Simulation& sim);
+  void rollback(std::uint64_t frames) noexcept;
+
+  std::string path_, xmfPath_, h5Name_;
+  ResultOptions options_;
+  h5::File file_;
+  std::uint64_t n_ = 0;
+  std::vector<BodyId> ids_; // sorted: the row order of every per-body dataset
+  bool denseIds_ = false;   // ids_ == 1..N, mapped without a search
+
+  std::vector<h5::Dataset> series_; // in the order of Series fields
+  h5::Dataset position_, velocity_, angularVelocity_, orientation_;
+  std::vector<XdmfFrame> frames_;
+  std::uint64_t xmfFrames_ = ~std::uint64_t(0); // frames in the sidecar on disk
+
+  std::vector<Index> rowIndex_;
+  std::vector<double> buf3_, buf4_;
+  bool closed_ = false;
+};
+
+} // namespace vedo::host

@@ -1,0 +1,139 @@
+#include "output/Xdmf.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace vedo::host {
+
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+    case '&':
+      out += "&amp;";
+      break;
+    case '<':
+      out += "&lt;";
+      break;
+    case '>':
+      out += "&gt;";
+      break;
+    case '"':
+      out += "&quot;";
+      break;
+    case '\'':
+      out += "&apos;";
+      break;
+    default:
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+struct Writer {
+  std::string out;
+  std::string h5;   // escaped file name
+  std::string n, t; // body and frame counts as text
+
+  // Frame `frame` of the [T, N, width] dataset `path`.
+  void slab(const std::string& indent, std::uint64_t frame, const char* path, int width) {
+    const std::string w = std::to_string(width);
+    out += indent + "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" + n + " " + w +
+           "\" Type=\"HyperSlab\">\n";
+    out += indent + " <DataItem Dimensions=\"3 3\" Format=\"XML\">" + std::to_string(frame) +
+           " 0 0 1 1 1 1 " + n + " " + w + "</DataItem>\n";
+    out += indent + " <DataItem Dimensions=\"" + t + " " + n + " " + w +
+           "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + h5 + ":" + path +
+           "</DataItem>\n";
+    out += indent + "</DataItem>\n";
+  }
+
+  void staticAttribute(const char* name, const char* path, const char* type, int precision) {
+    out += "   <Attribute Name=\"" + std::string(name) +
+           "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    out += "    <DataItem Dimensions=\"" + n + "\" NumberType=\"" + type + "\" Precision=\"" +
+           std::to_string(precision) + "\" Format=\"HDF\">" + h5 + ":" + path + "</DataItem>\n";
+    out += "   </Attribute>\n";
+  }
+
+  void vectorAttribute(const char* name, std::uint64_t frame, const char* path) {
+    out += "   <Attribute Name=\"" + std::string(name) +
+           "\" AttributeType=\"Vector\" Center=\"Node\">\n";
+    slab("    ", frame, path, 3);
+    out += "   </Attribute>\n";
+  }
+};
+
+} // namespace
+
+std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
+                     const std::vector<XdmfFrame>& frames) {
+  Writer x;
+  x.h5 = escape(h5Name);
+  x.n = std::to_string(bodies);
+  x.t = std::to_string(frames.size());
+  x.out.reserve(512 + frames.size() * 2600);
+  x.out += "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
+  x.out += "<Xdmf Version=\"2.0\">\n <Domain>\n";
+  x.out += "  <Grid Name=\"bodies\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::uint64_t f = 0; f < frames.size(); ++f) {
+    x.out += "  <Grid Name=\"step_" + std::to_string(frames[f].step) + "\" GridType=\"Uniform\">\n";
+    x.out += "   <Time Value=\"" + number(frames[f].time) + "\"/>\n";
+    // Polyvertex without connectivity: the points are the cells, in order.
+    x.out += "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + x.n +
+             "\" NodesPerElement=\"1\"/>\n";
+    x.out += "   <Geometry GeometryType=\"XYZ\">\n";
+    x.slab("    ", f, "/frames/position", 3);
+    x.out += "   </Geometry>\n";
+    x.staticAttribute("radius", "/static/radius", "Float", 8);
+    // ParaView's glyph sphere has radius 0.5: scale by diameter, factor 1.
+    x.staticAttribute("diameter", "/static/diameter", "Float", 8);
+    x.staticAttribute("id", "/static/id", "UInt", 8);
+    x.staticAttribute("group", "/static/group", "UInt", 4);
+    x.staticAttribute("model", "/static/model", "UInt", 4);
+    x.staticAttribute("shape", "/static/shape", "UInt", 4);
+    x.vectorAttribute("velocity", f, "/frames/velocity");
+    x.vectorAttribute("angular_velocity", f, "/frames/angular_velocity");
+    x.out += "  </Grid>\n";
+  }
+  x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return std::move(x.out);
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  const auto fail = [&](const char* what) {
+    const std::string msg = std::string(what) + " " + tmp + ": " + std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(msg);
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create " + tmp + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t k = ::write(fd, text.data() + done, text.size() - done);
+    if (k < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      fail("cannot write");
+    }
+    done += std::size_t(k);
+  }
+  if (::close(fd) != 0) fail("cannot close");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(("cannot rename to " + path + ":").c_str());
+}
+
+} // namespace vedo::host
