@@ -1,0 +1,72 @@
+// `models:` -> DOModel, in the order written.
+#include "scenario/Sections.hpp"
+
+#include <algorithm>
+
+namespace vedo::host::scenario {
+
+namespace {
+
+const std::vector<std::string> kModelKeys{"shape", "density", "behavior", "group"};
+
+void readBehavior(Context& c, DOModel& model, const Entry& e) {
+  const Entry* law = &e;
+  if (e.node.IsMap()) {
+    const MapView m(e, {}); // the law's parameters: checked against its specs later
+    law = &m.require("law", "the motion law's name, e.g. prescribed");
+    model.behaviorParams = rawParams(m, {"law"});
+  }
+  model.behavior = text(*law, "a motion law name or {law: name, <parameters>}");
+  model.behaviorLoc = law->loc;
+  c.registry.motion(model.behavior, law->loc);
+}
+
+DOModel readModel(Context& c, const Entry& e) {
+  DOModel model;
+  model.name = e.key;
+  model.loc = e.keyLoc;
+  const MapView m(e, {}); // keys: the fixed ones plus the shape's parameters
+  const Entry& shape = m.require("shape", "the shape's name");
+  model.shape = text(shape, "a shape name");
+  model.shapeLoc = shape.loc;
+  const auto& factory = c.registry.shape(model.shape, shape.loc);
+  // Checked here, not by the Assembler, so that a misspelt fixed key
+  // ("desnity") gets the suggestion it needs.
+  std::vector<std::string> allowed = kModelKeys;
+  for (const auto& spec : factory.params) allowed.push_back(spec.name);
+  for (const Entry& k : m.entries())
+    if (std::find(allowed.begin(), allowed.end(), k.key) == allowed.end())
+      fail(k.keyLoc, "unknown key '" + k.key + "' in " + e.path + " (shape '" + model.shape +
+                         "'); " + suggest(k.key, allowed));
+  model.shapeParams = rawParams(m, kModelKeys);
+
+  model.densityLoc = model.loc;
+  if (const Entry* d = m.find("density")) {
+    model.density = nonNegative(*d, "kg/m^3");
+    model.densityLoc = d->loc;
+  }
+  model.behaviorLoc = model.loc;
+  if (const Entry* b = m.find("behavior")) readBehavior(c, model, *b);
+  model.group = model.name;
+  model.groupLoc = model.loc;
+  if (const Entry* g = m.find("group")) {
+    model.group = text(*g, "a group name");
+    model.groupLoc = g->loc;
+  }
+  // Massless shapes (unbounded walls) may omit it; anything else would
+  // silently get zero mass.
+  if (!m.find("density") && c.shapes.of(model).finite)
+    fail(model.loc, e.path + ": missing required key 'density' (kg/m^3, >= 0); only shapes "
+                             "without finite mass may omit it");
+  return model;
+}
+
+} // namespace
+
+void readModels(Context& c, const Entry& e) {
+  const MapView m(e, {});
+  if (m.entries().empty()) expected(e, "a map of models (name: {shape: ..., ...})");
+  for (const Entry& me : m.entries()) c.world.models.push_back(readModel(c, me));
+}
+
+} // namespace vedo::host::scenario

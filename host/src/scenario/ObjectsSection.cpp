@@ -1,0 +1,251 @@
+// `objects:` -> DOStatus: single bodies and the generators (lattice,
+// random_fill, file) that expand into many.
+#include "scenario/BodyFile.hpp"
+#include "scenario/Sections.hpp"
+#include "vedo/Generators.hpp"
+#include <algorithm>
+#include <filesystem>
+#include <unordered_map>
+
+namespace vedo::host::scenario {
+
+namespace {
+
+const std::vector<std::string> kBodyKeys{"model",       "position", "velocity", "angular_velocity",
+                                         "orientation", "axis",     "id"};
+const std::vector<std::string> kGenerators{"lattice", "random_fill", "file"};
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+std::uint32_t modelRef(const Context& c, const Entry& e) {
+  const std::string name = text(e, "a model name");
+  const int k = c.world.modelIndex(name);
+  if (k < 0) {
+    std::vector<std::string> names;
+    for (const auto& m : c.world.models) names.push_back(m.name);
+    fail(e.loc, "unknown model '" + name + "'; " + suggest(name, names));
+  }
+  return std::uint32_t(k);
+}
+
+const DOModel& modelOf(const Context& c, std::uint32_t k) {
+  return c.world.models[k];
+}
+
+Quat orientationOf(const Entry& e) {
+  const auto q = numbers(e, 4, "a quaternion of 4 numbers [w, x, y, z]");
+  const Quat r(q[0], q[1], q[2], q[3]);
+  if (!(r.norm() > 1e-12)) fail(e.loc, e.path + ": a zero quaternion is no orientation");
+  return r.normalized();
+}
+
+// The shortest-arc rotation taking the body's local +z to `axis`.
+Quat axisOrientation(const Entry& e) {
+  const Vec3 a = vector3(e);
+  if (!(a.norm() > 1e-12)) fail(e.loc, e.path + ": a zero vector is no direction");
+  return Quat::FromTwoVectors(Vec3::UnitZ(), a.normalized());
+}
+
+void readBody(Context& c, const Entry& item) {
+  std::vector<std::string> allowed = kBodyKeys;
+  allowed.insert(allowed.end(), kGenerators.begin(), kGenerators.end());
+  const MapView m(item, allowed);
+  DOStatus b;
+  b.loc = item.loc;
+  b.model = modelRef(c, m.require("model", "the name of a model"));
+  b.position = vector3(m.require("position", "the centre [x, y, z] in m"));
+  if (const Entry* v = m.find("velocity")) b.velocity = vector3(*v);
+  if (const Entry* w = m.find("angular_velocity")) b.angularVelocity = vector3(*w);
+  const Entry* q = m.find("orientation");
+  const Entry* axis = m.find("axis");
+  if (q && axis)
+    fail(axis->keyLoc, item.path + ": give 'orientation' or 'axis', not both (orientation at " +
+                           q->keyLoc.str() + ")");
+  if (q) b.orientation = orientationOf(*q);
+  if (axis) b.orientation = axisOrientation(*axis);
+  if (const Entry* id = m.find("id")) {
+    b.id = unsigned64(*id);
+    if (b.id == 0) expected(*id, "an id >= 1");
+  }
+  c.world.bodies.push_back(b);
+}
+
+std::array<int, 3> cellCounts(const Entry& e) {
+  const std::string what = "3 counts [nx, ny, nz], each an integer >= 1";
+  if (!e.node.IsSequence() || e.node.size() != 3) expected(e, what);
+  std::array<int, 3> n{};
+  const auto items = listItems(e, "counts");
+  for (std::size_t k = 0; k < 3; ++k) n[k] = int(integer(items[k], 1, 1000000));
+  return n;
+}
+
+void readLattice(Context& c, const Entry& e) {
+  const MapView m(e, {"model", "type", "origin", "spacing", "count", "velocity"});
+  DOStatus b;
+  b.loc = e.loc;
+  b.model = modelRef(c, m.require("model", "the name of a model"));
+  const Entry& type = m.require("type", "sc, fcc or hcp");
+  LatticeType lt{};
+  try {
+    lt = latticeType(text(type, "a lattice type (sc, fcc or hcp)"));
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& err) {
+    fail(type.loc, err.what());
+  }
+  const Vec3 origin = vector3(m.require("origin", "the first site [x, y, z] in m"));
+  const Scalar spacing = positive(m.require("spacing", "nearest-site distance in m"), "m");
+  const auto count = cellCounts(m.require("count", "cells per axis [nx, ny, nz]"));
+  if (const Entry* v = m.find("velocity")) b.velocity = vector3(*v);
+  for (const Vec3& x : latticeSites(lt, origin, spacing, count)) {
+    b.position = x;
+    c.world.bodies.push_back(b);
+  }
+}
+
+void readRandomFill(Context& c, const Entry& e) {
+  const MapView m(e, {"models", "model", "count", "box", "seed", "min_gap"});
+  struct Part {
+    std::uint32_t model;
+    long long count;
+    SourceLoc loc;
+  };
+  std::vector<Part> parts;
+  const auto part = [&](const MapView& pm) {
+    const Entry& model = pm.require("model", "the name of a model");
+    const std::uint32_t k = modelRef(c, model);
+    parts.push_back(
+        Part{k, integer(pm.require("count", "how many bodies"), 1, 100000000), model.loc});
+  };
+  const Entry* models = m.find("models");
+  if (models) {
+    for (const char* key : {"model", "count"})
+      if (const Entry* extra = m.find(key))
+        fail(extra->keyLoc, e.path + ": give either 'models: [{model, count}, ...]' or "
+                                     "'model' and 'count', not both");
+    for (const Entry& item : listItems(*models, "{model: name, count: n}"))
+      part(MapView(item, {"model", "count"}));
+  } else {
+    part(m);
+  }
+  const MapView box(m.require("box", "{lo: [x, y, z], hi: [x, y, z]} in m"), {"lo", "hi"});
+  const Vec3 lo = vector3(box.require("lo", "the lower corner [x, y, z] in m"));
+  const Entry& hiEntry = box.require("hi", "the upper corner [x, y, z] in m");
+  const Vec3 hi = vector3(hiEntry);
+  if (!(hi.array() >= lo.array()).all()) fail(hiEntry.loc, hiEntry.path + ": hi must be >= lo");
+  std::uint64_t seed = c.world.system.seed;
+  if (const Entry* s = m.find("seed")) seed = unsigned64(*s);
+  Scalar gap = 0;
+  if (const Entry* g = m.find("min_gap")) gap = nonNegative(*g, "m");
+
+  std::vector<Scalar> radii;
+  for (const Part& p : parts) {
+    const Scalar r = c.shapes.boundingRadius(modelOf(c, p.model), p.loc);
+    radii.insert(radii.end(), std::size_t(p.count), r);
+  }
+  std::vector<Vec3> centres;
+  try {
+    centres = randomFill(lo, hi, radii, seed, gap);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& err) {
+    fail(e.loc, e.path + ": " + err.what());
+  }
+  std::size_t k = 0;
+  for (const Part& p : parts)
+    for (long long n = 0; n < p.count; ++n, ++k) {
+      DOStatus b;
+      b.loc = e.loc;
+      b.model = p.model;
+      b.position = centres[k];
+      c.world.bodies.push_back(b);
+    }
+}
+
+std::vector<std::string> readColumns(const Entry& e) {
+  std::vector<std::string> out;
+  for (const Entry& item : listItems(e, "column names")) {
+    const std::string n = text(item, "a column name");
+    if (!contains(bodyFileColumns(), n))
+      fail(item.loc, "unknown column '" + n + "'; " + suggest(n, bodyFileColumns()));
+    if (contains(out, n)) fail(item.loc, "column '" + n + "' is listed twice");
+    out.push_back(n);
+  }
+  for (const char* need : {"x", "y", "z"})
+    if (!contains(out, need)) fail(e.loc, e.path + ": the columns must include x, y and z");
+  return out;
+}
+
+void readFile(Context& c, const Entry& e) {
+  const MapView m(e, {"path", "model", "columns"});
+  const Entry& pathEntry = m.require("path", "the body file, relative to the scenario's folder");
+  namespace fs = std::filesystem;
+  const fs::path given = text(pathEntry, "a file path");
+  const std::string path = (fs::path(c.baseDir) / given).lexically_normal().string();
+  const Entry& modelEntry = m.require("model", "the name of a model");
+  const std::uint32_t model = modelRef(c, modelEntry);
+  std::vector<std::string> columns{"x", "y", "z"};
+  if (const Entry* cols = m.find("columns")) columns = readColumns(*cols);
+  const auto rows = readBodyFile(path, columns, pathEntry.loc);
+  const bool radiusGiven = contains(columns, "radius");
+  const Scalar radius =
+      radiusGiven ? c.shapes.boundingRadius(modelOf(c, model), modelEntry.loc) : 0;
+  for (const BodyRow& row : rows) {
+    // The model fixes the size; a differing column means the file was made
+    // for another model, which must not pass silently.
+    if (radiusGiven && !(std::abs(row.radius - radius) <= 1e-9 * radius))
+      fail(row.radiusLoc, "radius " + std::to_string(row.radius) +
+                              " differs from the bounding "
+                              "radius " +
+                              std::to_string(radius) + " of model '" + modelOf(c, model).name +
+                              "' (" + modelEntry.loc.str() + ")");
+    DOStatus b;
+    b.loc = row.loc;
+    b.model = model;
+    b.id = row.id;
+    b.position = row.x;
+    b.velocity = row.v;
+    b.angularVelocity = row.w;
+    c.world.bodies.push_back(b);
+  }
+}
+
+void readObject(Context& c, const Entry& item) {
+  if (!item.node.IsMap()) expected(item, "a body {model: ..., position: [...]} or a generator");
+  const MapView m(item, {});
+  const Entry* gen = nullptr;
+  for (const Entry& k : m.entries())
+    if (contains(kGenerators, k.key)) gen = &k;
+  if (!gen) return readBody(c, item);
+  for (const Entry& k : m.entries())
+    if (&k != gen)
+      fail(k.keyLoc, item.path + ": a '" + gen->key + "' entry holds only '" + gen->key + ":'; '" +
+                         k.key + "' belongs inside it or in its own entry");
+  if (gen->key == "lattice") readLattice(c, *gen);
+  if (gen->key == "random_fill") readRandomFill(c, *gen);
+  if (gen->key == "file") readFile(c, *gen);
+}
+
+} // namespace
+
+void readObjects(Context& c, const Entry& e) {
+  for (const Entry& item : listItems(e, "bodies and generators")) readObject(c, item);
+  if (c.world.bodies.empty()) fail(e.loc, e.path + ": the objects make no bodies");
+  // A body without an id gets its position in the list, so ids stay
+  // predictable for bond lists; a clash with a given id is an error.
+  std::unordered_map<BodyId, std::size_t> seen;
+  for (std::size_t k = 0; k < c.world.bodies.size(); ++k) {
+    DOStatus& b = c.world.bodies[k];
+    if (b.id == 0) b.id = BodyId(k + 1);
+    auto [it, fresh] = seen.emplace(b.id, k);
+    if (!fresh)
+      fail(b.loc, "duplicate body id " + std::to_string(b.id) + ": body " + std::to_string(k + 1) +
+                      " has the id of body " + std::to_string(it->second + 1) + " (" +
+                      c.world.bodies[it->second].loc.str() +
+                      "); bodies without an id get their position 1..N in objects");
+  }
+}
+
+} // namespace vedo::host::scenario

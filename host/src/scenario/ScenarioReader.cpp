@@ -1,0 +1,80 @@
+#include "scenario/ScenarioReader.hpp"
+
+#include "scenario/Sections.hpp"
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace vedo::host {
+
+using namespace scenario;
+
+namespace {
+
+const std::vector<std::string> kTopKeys{"vedo",   "plugins", "system",
+                                        "models", "objects", "interactions"};
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLoc{path, 0, 0}, "cannot open the scenario file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string folderOf(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
+const Entry& topLevel(const YAML::Node& root, const Entry& rootE) {
+  if (!root.IsMap()) expected(rootE, "a map with keys " + join(kTopKeys));
+  return rootE;
+}
+
+} // namespace
+
+namespace scenario {
+std::vector<std::string> readPlugins(const Entry& e) {
+  std::vector<std::string> out;
+  for (const Entry& item : listItems(e, "plugin names or paths"))
+    out.push_back(text(item, "a plugin name or path"));
+  return out;
+}
+} // namespace scenario
+
+std::vector<std::string> readPluginList(const std::string& path) {
+  const YAML::Node root = parseYaml(readText(path), path);
+  const Entry rootE = rootEntry(root, path);
+  const MapView top(topLevel(root, rootE), {}); // other keys: checked by the full read
+  if (const Entry* p = top.find("plugins")) return readPlugins(*p);
+  return {};
+}
+
+DOWorld readScenario(const std::string& path, const Registry& registry) {
+  return readScenarioText(readText(path), path, folderOf(path), registry);
+}
+
+DOWorld readScenarioText(const std::string& text, const std::string& nameForMessages,
+                         const std::string& baseDir, const Registry& registry) {
+  const YAML::Node root = parseYaml(text, nameForMessages);
+  const Entry rootE = rootEntry(root, nameForMessages);
+  const MapView top(topLevel(root, rootE), kTopKeys);
+  DOWorld world;
+  world.file = nameForMessages;
+  world.text = text;
+  Context c{registry, nameForMessages, baseDir, world, ModelShapes(registry)};
+
+  const Entry& version = top.require("vedo", "the scenario format version: 1");
+  if (integer(version, 0, 1000000) != 1)
+    fail(version.loc, "vedo: scenario format version " + version.node.Scalar() +
+                          " is not supported; this build reads version 1");
+  if (const Entry* p = top.find("plugins")) world.plugins = readPlugins(*p);
+  readSystem(c, top.require("system", "dt, end_time, ..."));
+  readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
+  readObjects(c, top.require("objects", "a list of bodies and generators"));
+  if (const Entry* i = top.find("interactions")) readInteractions(c, *i);
+  return world;
+}
+
+} // namespace vedo::host

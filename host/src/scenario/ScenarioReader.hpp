@@ -1,0 +1,24 @@
+// Reads a scenario file (YAML) into a DOWorld. Every fault in the input is
+// an InputError naming file:line:column, what was expected and what is
+// allowed; the first fault found is reported.
+#pragma once
+
+#include "vedo/DOWorld.hpp"
+#include "vedo/Registry.hpp"
+#include <string>
+#include <vector>
+
+namespace vedo::host {
+
+// Only the `plugins:` list (names or .so paths), so that the host can load
+// them before the full read needs their registrations.
+std::vector<std::string> readPluginList(const std::string& path);
+
+DOWorld readScenario(const std::string& path, const Registry& registry);
+
+// The same from text. `nameForMessages` is used in locations and for the
+// default output name; data files are looked up relative to `baseDir`.
+DOWorld readScenarioText(const std::string& text, const std::string& nameForMessages,
+                         const std::string& baseDir, const Registry& registry);
+
+} // namespace vedo::host

@@ -1,0 +1,28 @@
+// The readers of the scenario's top-level sections, each in its own file.
+// They fill one DOWorld in order: system, models, objects, interactions
+// (later sections refer to names the earlier ones define).
+#pragma once
+
+#include "scenario/ModelShapes.hpp"
+#include "scenario/YamlInput.hpp"
+#include "vedo/DOWorld.hpp"
+#include "vedo/Error.hpp"
+#include "vedo/Registry.hpp"
+
+namespace vedo::host::scenario {
+
+struct Context {
+  const Registry& registry;
+  std::string file;    // scenario name for messages
+  std::string baseDir; // data files are relative to it
+  DOWorld& world;
+  ModelShapes shapes;
+};
+
+std::vector<std::string> readPlugins(const Entry& plugins);
+void readSystem(Context& c, const Entry& system);
+void readModels(Context& c, const Entry& models);
+void readObjects(Context& c, const Entry& objects);
+void readInteractions(Context& c, const Entry& interactions);
+
+} // namespace vedo::host::scenario

@@ -1,0 +1,104 @@
+// `system:` -> SystemParameter.
+#include "scenario/Sections.hpp"
+
+#include <filesystem>
+#include <limits>
+
+namespace vedo::host::scenario {
+
+namespace {
+
+FieldSpec readField(const Entry& item) {
+  const MapView m(item, {"type", "g", "a"});
+  FieldSpec f;
+  f.loc = item.loc;
+  const Entry& type = m.require("type", "gravity or acceleration");
+  f.type = text(type, "a field type (gravity or acceleration)");
+  // Each type has its own key so that a file reads like the physics.
+  std::string key, other;
+  if (f.type == "gravity") {
+    key = "g", other = "a";
+  } else if (f.type == "acceleration") {
+    key = "a", other = "g";
+  } else {
+    fail(type.loc,
+         "unknown field type '" + f.type + "'; " + suggest(f.type, {"gravity", "acceleration"}));
+  }
+  if (const Entry* wrong = m.find(other))
+    fail(wrong->keyLoc, "a " + f.type + " field takes '" + key + "', not '" + other + "'");
+  f.acceleration = vector3(m.require(key, "the acceleration vector in m/s^2"));
+  return f;
+}
+
+void readOutput(SystemParameter& s, const Entry& e) {
+  const MapView m(e, {"file", "every"});
+  s.outputLoc = e.loc;
+  if (const Entry* f = m.find("file")) s.outputFile = text(*f, "a file name");
+  if (const Entry* ev = m.find("every")) s.outputEvery = positive(*ev, "simulated seconds");
+}
+
+void readMediator(Context& c, const Entry& e) {
+  SystemParameter& s = c.world.system;
+  const Entry* name = &e;
+  if (e.node.IsMap()) {
+    const MapView m(e, {"name", "params"});
+    name = &m.require("name", "the mediator's name");
+    s.mediator = text(*name, "a mediator name");
+    if (const Entry* p = m.find("params")) s.mediatorParams = rawParams(MapView(*p, {}));
+  } else {
+    s.mediator = text(e, "a mediator name or {name: ..., params: {...}}");
+  }
+  c.registry.mediator(s.mediator, name->loc);
+}
+
+void readPeriodic(SystemParameter& s, const Entry& e) {
+  const MapView m(e, {"axes", "lo", "hi"});
+  s.periodicLoc = e.loc;
+  const Entry& axes = m.require("axes", "a list of periodic axes among x, y, z");
+  for (const Entry& a : listItems(axes, "axis names (x, y, z)")) {
+    const std::string n = text(a, "an axis name (x, y or z)");
+    const int k = n == "x" ? 0 : n == "y" ? 1 : n == "z" ? 2 : -1;
+    if (k < 0) fail(a.loc, "unknown axis '" + n + "'; " + suggest(n, {"x", "y", "z"}));
+    if (s.periodic[std::size_t(k)]) fail(a.loc, "axis '" + n + "' is listed twice");
+    s.periodic[std::size_t(k)] = true;
+  }
+  s.boxLo = vector3(m.require("lo", "the cell's lower corner [x, y, z] in m"));
+  const Entry& hi = m.require("hi", "the cell's upper corner [x, y, z] in m");
+  s.boxHi = vector3(hi);
+  for (int k = 0; k < 3; ++k)
+    if (s.periodic[std::size_t(k)] && !(s.boxHi[k] > s.boxLo[k]))
+      fail(hi.loc,
+           "periodic cell: hi must exceed lo along the periodic axis " + std::string(1, "xyz"[k]));
+}
+
+} // namespace
+
+void readSystem(Context& c, const Entry& e) {
+  const MapView m(e, {"dt", "end_time", "output", "fields", "mediator", "skin", "seed",
+                      "max_overlap_ratio", "sort_every", "periodic"});
+  SystemParameter& s = c.world.system;
+  s.loc = e.keyLoc;
+  const Entry& dt = m.require("dt", "time step in s, > 0");
+  s.dt = positive(dt, "s");
+  s.dtLoc = dt.loc;
+  const Entry& end = m.require("end_time", "simulated time in s, > 0");
+  s.endTime = positive(end, "s");
+  s.endLoc = end.loc;
+  s.outputLoc = e.keyLoc;
+  if (const Entry* o = m.find("output")) readOutput(s, *o);
+  if (s.outputEvery == 0) s.outputEvery = s.endTime / 100;
+  if (s.outputFile.empty()) // next to where the run starts, named after the scenario
+    s.outputFile = std::filesystem::path(c.file).stem().string() + ".h5";
+  if (const Entry* f = m.find("fields"))
+    for (const Entry& item : listItems(*f, "fields ({type: gravity, g: [x, y, z]})"))
+      s.fields.push_back(readField(item));
+  if (const Entry* med = m.find("mediator")) readMediator(c, *med);
+  if (const Entry* sk = m.find("skin")) s.skin = positive(*sk, "m");
+  if (const Entry* sd = m.find("seed")) s.seed = unsigned64(*sd);
+  if (const Entry* r = m.find("max_overlap_ratio")) s.maxOverlapRatio = positive(*r, "-");
+  if (const Entry* se = m.find("sort_every"))
+    s.sortEvery = int(integer(*se, 0, std::numeric_limits<int>::max()));
+  if (const Entry* p = m.find("periodic")) readPeriodic(s, *p);
+}
+
+} // namespace vedo::host::scenario
