@@ -1,0 +1,29 @@
+// What the walls plugin registers, through the Registrar the host uses.
+#include "Registration.hpp"
+#include <catch2/catch.hpp>
+
+using namespace vedo;
+
+TEST_CASE("walls plugin registers its shapes and sphere detectors", "[walls]") {
+  Registry registry;
+  Registrar r(registry, "walls");
+  walls::registerAll(r);
+  for (const char* shape : {"plate", "plane", "cylinder"}) {
+    INFO(shape);
+    const auto* f = registry.shapes.find(shape);
+    REQUIRE(f != nullptr);
+    CHECK(f->plugin == "walls");
+    CHECK(f->make(Params()) != nullptr);
+    for (const ParamSpec& s : f->params) CHECK(!s.unit.empty());
+    const DetectorFactory* d = registry.detectorFor(shape, "sphere");
+    REQUIRE(d != nullptr);
+    CHECK(d->name == std::string("sphere-") + shape);
+    CHECK(d->shapeA == "sphere");
+    CHECK(d->shapeB == shape);
+    auto detector = d->make(Params());
+    REQUIRE(detector != nullptr);
+    CHECK(detector->maxPoints() == 1);
+  }
+  CHECK(registry.shapes.find("plane")->params.empty());
+  CHECK(r.registered().size() == 6);
+}
