@@ -101,7 +101,8 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
     x.staticAttribute("radius", "/static/radius", "Float", 8);
     // ParaView's glyph sphere has radius 0.5: scale by diameter, factor 1.
     x.staticAttribute("diameter", "/static/diameter", "Float", 8);
-    x.staticAttribute("id", "/static/id", "UInt", 8);
+    // Int, not UInt: the Xdmf3 readers have no unsigned 64-bit type.
+    x.staticAttribute("id", "/static/id", "Int", 8);
     x.staticAttribute("group", "/static/group", "UInt", 4);
     x.staticAttribute("model", "/static/model", "UInt", 4);
     x.staticAttribute("shape", "/static/shape", "UInt", 4);
