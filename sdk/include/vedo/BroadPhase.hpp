@@ -8,6 +8,7 @@
 #include "vedo/Bodies.hpp"
 #include "vedo/Contact.hpp"
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace vedo {
@@ -45,15 +46,31 @@ public:
 
   const std::vector<Vec3>& images() const { return images_; }
   std::uint64_t rebuilds() const { return rebuilds_; }
+  // Image index for a shift of (sx, sy, sz) periodic cells, each in {-1,0,1}.
+  std::uint32_t imageIndex(int sx, int sy, int sz) const;
+  // The image of xj nearest to xi (bonds across a periodic boundary).
+  std::uint32_t nearestImage(const Vec3& xi, const Vec3& xj) const;
+  bool isLarge(const BodyStore& b, Index k) const {
+    return !std::isfinite(b.radius[k]) || b.radius[k] > largeLimit_;
+  }
+
+  // Decides the radius above which bodies are "large"; once per run.
+  void classify(const BodyStore& b);
 
 private:
+
   Setup s_;
   std::vector<int> lookup_;
   std::size_t nShapes_ = 0, nGroups_ = 0;
   std::vector<Vec3> ref_;     // positions at the last build
   std::vector<Vec3> images_;  // periodic shifts, [0] = 0
+  std::vector<Quat> refQ_;    // orientations at the last build
   std::uint64_t rebuilds_ = 0;
   Scalar largeLimit_ = 0;     // bodies above this radius are "large"
+  bool classified_ = false;
+  std::vector<Index> small_, large_;
+  std::vector<std::size_t> cellStart_, cellOf_;
+  std::vector<Index> cellBodies_;
 };
 
 } // namespace vedo

@@ -1,8 +1,10 @@
 // How a body moves under the impacts on it: the motion half of the paper's
 // DiscreteObject, made independent of the shape so that any shape can be
 // mobile, fixed, prescribed or Brownian. One instance serves every body of a
-// DOModel; the kernel calls it once per step per half step with the span of
-// its bodies (batch dispatch, never per body).
+// DOModel; the kernel calls it once per step per half step with spans of its
+// bodies (batch dispatch, never per body). Spans handed to different threads
+// are disjoint, so a law may be called concurrently: it must not write shared
+// members; what it exchanges with the system it returns.
 #pragma once
 
 #include "vedo/Bodies.hpp"
@@ -25,13 +27,13 @@ public:
   // Whether bodies under this law have finite mass and respond to forces.
   virtual bool respondsToForces() const { return true; }
   // First half of velocity Verlet: half kick with the old impacts, then drift.
-  virtual void kickDrift(const MotionContext& c, BodyStore& b, const Index* bodies,
-                         std::size_t n) = 0;
-  // Second half: half kick with the new impacts.
-  virtual void kick(const MotionContext& c, BodyStore& b, const Index* bodies, std::size_t n) = 0;
-  // Energy this law puts in or takes out that the contacts do not see
-  // (drag, thermostat), accumulated by the law itself; J.
-  virtual Scalar exchangedEnergy() const { return 0; }
+  // Returns the work done on the bodies by the law's own forces (drag,
+  // random forces) during this half step, J; 0 for a plain integrator.
+  virtual Scalar kickDrift(const MotionContext& c, BodyStore& b, const Index* bodies,
+                           std::size_t n) const = 0;
+  // Second half: half kick with the new impacts. Returns as kickDrift.
+  virtual Scalar kick(const MotionContext& c, BodyStore& b, const Index* bodies,
+                      std::size_t n) const = 0;
   // Random-number or other internal state for checkpoints.
   virtual std::vector<std::uint64_t> saveState() const { return {}; }
   virtual void restoreState(const std::vector<std::uint64_t>&) {}

@@ -11,7 +11,12 @@
 
 namespace vedo {
 
+// The enumerator Scalar names the kind, not the type vedo::Scalar; GCC's
+// -Wshadow flags that harmless overlap, so it is silenced here only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
 enum class ParamKind { Scalar, Vector, Text };
+#pragma GCC diagnostic pop
 
 struct ParamSpec {
   std::string name;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "vedo/ContactDetector.hpp"
+#include "vedo/Error.hpp"
 #include "vedo/DiscreteObjectType.hpp"
 #include "vedo/ImpactSolver.hpp"
 #include "vedo/MotionLaw.hpp"

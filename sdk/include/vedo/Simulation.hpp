@@ -82,12 +82,21 @@ public:
                  std::uint64_t seed, Scalar skin, Scalar maxOverlapRatio, int sortEvery,
                  const std::array<bool, 3>& periodic, const Vec3& boxLo, const Vec3& boxHi);
 
+  // Which interaction group serves (shape_i, shape_j, group_i, group_j); see BroadPhase.
+  void setInteractionLookup(std::vector<int> lookup, std::size_t nShapes, std::size_t nGroups) {
+    broad_.setLookup(std::move(lookup), nShapes, nGroups);
+  }
+
   // Forces and impacts only (used by step and initialize).
   void computeImpacts();
   MotionContext motionContext() const;
 
-private:
+  // Rebuilds neighbour lists now (or only if bodies moved far enough).
   void refreshNeighbours(bool force);
+  const BroadPhase& broadPhase() const { return broad_; }
+
+private:
+  void moveBodies(bool firstHalf);
   void checkHealth();
   void rebuildIdMap();
 
@@ -96,9 +105,10 @@ private:
   std::uint64_t step_ = 0, nSteps_ = 0, outEvery_ = 1, seed_ = 1;
   Vec3 field_ = Vec3::Zero();
   Scalar maxOverlapRatio_ = 0.5;
-  Scalar dissipated_ = 0;
+  int sortEvery_ = 1;
+  Scalar dissipated_ = 0, exchanged_ = 0;
   Scalar worstOverlap_ = 0;
-  Index worstBody_ = kNoIndex;
+  Index worstI_ = kNoIndex, worstJ_ = kNoIndex;
   std::vector<Index> idToIndex_;
   StepTimers timers_;
   struct ThreadScratch;

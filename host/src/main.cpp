@@ -1,0 +1,101 @@
+// vedo-sim: run, check or document scenarios. The physics comes from plugins.
+#include "plugins/PluginLoader.hpp"
+#include "run/Commands.hpp"
+
+#include "vedo/Error.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace {
+
+const char* kUsage =
+    "usage: vedo-sim run [options] SCENARIO.yaml     simulate; writes HDF5 + XDMF\n"
+    "       vedo-sim check [options] SCENARIO.yaml   validate a scenario without running it\n"
+    "       vedo-sim plugins [options]               list plugins, what they register, parameters\n"
+    "options:\n"
+    "  --plugin-path DIR     look for plugins in DIR first (repeatable)\n"
+    "  --output FILE         result file (overrides system.output.file)\n"
+    "  --progress MODE       auto (default: a live line on a terminal), always, never\n"
+    "  --quiet               no progress, no banner\n"
+    "  --plugin-order A,B,C  load plugins in this order instead of the scenario's\n"
+    "environment: VEDO_PLUGIN_PATH (colon-separated folders), OMP_NUM_THREADS\n";
+
+int usage(const std::string& why) {
+  std::fprintf(stderr, "vedo-sim: %s\n%s", why.c_str(), kUsage);
+  return vedo::host::kExitUsage;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  using namespace vedo::host;
+  Options o;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return usage("no command given");
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const char* what) -> std::string {
+      if (k + 1 >= args.size()) throw std::runtime_error(std::string(a) + " needs " + what);
+      return args[++k];
+    };
+    try {
+      if (a == "-h" || a == "--help") {
+        std::printf("%s", kUsage);
+        return kExitOk;
+      } else if (a == "--version") {
+        std::printf("vedo-sim %s\n", VEDO_VERSION);
+        return kExitOk;
+      } else if (a == "--plugin-path") {
+        o.pluginDirs.push_back(value("a folder"));
+      } else if (a == "--output") {
+        o.output = value("a file name");
+      } else if (a == "--progress") {
+        o.progress = value("auto, always or never");
+        if (o.progress != "auto" && o.progress != "always" && o.progress != "never")
+          return usage("--progress takes auto, always or never, not '" + o.progress + "'");
+      } else if (a == "--plugin-order") {
+        const std::string list = value("a comma-separated list");
+        std::size_t p = 0;
+        while (p <= list.size()) {
+          const std::size_t c = std::min(list.find(',', p), list.size());
+          if (c > p) o.pluginOrder.push_back(list.substr(p, c - p));
+          p = c + 1;
+        }
+      } else if (a == "--quiet") {
+        o.quiet = true;
+      } else if (!a.empty() && a[0] == '-') {
+        return usage("unknown option '" + a + "'");
+      } else if (o.command.empty()) {
+        o.command = a;
+      } else if (o.scenario.empty()) {
+        o.scenario = a;
+      } else {
+        return usage("unexpected argument '" + a + "'");
+      }
+    } catch (const std::exception& e) {
+      return usage(e.what());
+    }
+  }
+  try {
+    if (o.command == "plugins") return pluginsCommand(o);
+    if (o.command != "run" && o.command != "check")
+      return usage("unknown command '" + o.command + "'; " +
+                   vedo::suggest(o.command, {"run", "check", "plugins"}));
+    if (o.scenario.empty()) return usage(o.command + " needs a scenario file");
+    return o.command == "run" ? runCommand(o) : checkCommand(o);
+  } catch (const vedo::InputError& e) {
+    std::fprintf(stderr, "vedo-sim: error: %s\n", e.what());
+    return kExitInput;
+  } catch (const PluginError& e) {
+    std::fprintf(stderr, "vedo-sim: plugin error: %s\n", e.what());
+    return kExitInput;
+  } catch (const vedo::SimulationFault& e) {
+    std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
+    return kExitFault;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vedo-sim: error: %s\n", e.what());
+    return kExitInput;
+  }
+}

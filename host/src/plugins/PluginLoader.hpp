@@ -1,0 +1,56 @@
+// Loads plugin libraries with Boost.DLL and lets them fill the registry.
+// A library is checked before anything of it runs: it must export the
+// `vedo_plugin` entry, be built for this host's plugin ABI and with the same
+// build fingerprint. Registration goes into a scratch registry first, so a
+// plugin that throws or registers a taken name leaves nothing behind.
+// Libraries are never unloaded: factories, vtables and strings from them
+// must outlive every kernel object (load-once per process).
+#pragma once
+
+#include "vedo/Registry.hpp"
+
+#include <string>
+#include <vector>
+
+namespace vedo::host {
+
+struct LoadedPlugin {
+  std::string name;
+  std::string version;
+  std::string path;
+  std::vector<std::string> registered; // "solver hertz-mindlin", ...
+};
+
+class PluginError : public Error {
+public:
+  using Error::Error;
+};
+
+class PluginLoader {
+public:
+  explicit PluginLoader(Registry& registry);
+  // Search order: directories added here (--plugin-path), VEDO_PLUGIN_PATH
+  // (colon-separated), then the folder beside the installed binary.
+  void addSearchDir(const std::string& dir);
+  std::vector<std::string> searchDirs() const;
+  // A plugin by name ("walls" -> vedo-walls.so in the search path) or by path
+  // (relative to baseDir). Throws InputError (at `where`) or PluginError.
+  const LoadedPlugin& load(const std::string& nameOrPath, const SourceLoc& where,
+                           const std::string& baseDir = "");
+  // Every vedo-*.so in the search path (for `vedo-sim plugins`).
+  void loadAll();
+  const std::vector<LoadedPlugin>& loaded() const { return loaded_; }
+  // "spheres 1.0.0 (/path/vedo-spheres.so); ..." for the output file.
+  std::string describe() const;
+
+private:
+  const LoadedPlugin& loadFile(const std::string& path);
+  Registry& registry_;
+  std::vector<std::string> dirs_;
+  std::vector<LoadedPlugin> loaded_;
+};
+
+// Moves every factory of `from` into `to`; throws if a name is taken.
+void mergeRegistry(Registry& to, Registry& from, const std::string& plugin);
+
+} // namespace vedo::host

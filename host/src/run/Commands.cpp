@@ -1,0 +1,186 @@
+#include "run/Commands.hpp"
+
+#include "output/ResultWriter.hpp"
+#include "plugins/PluginLoader.hpp"
+#include "run/Progress.hpp"
+#include "scenario/ScenarioReader.hpp"
+
+#include "vedo/Assembler.hpp"
+#include "vedo/Error.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace vedo::host {
+
+namespace {
+
+std::atomic<int> gInterrupt{0};
+extern "C" void onSignal(int) { gInterrupt.store(1); }
+
+// Loads the scenario's plugins (in its order) after the kernel built-ins.
+void loadScenarioPlugins(const Options& o, Registry& reg, PluginLoader& loader) {
+  registerBuiltins(reg);
+  for (const auto& d : o.pluginDirs) loader.addSearchDir(d);
+  std::vector<std::string> names = readPluginList(o.scenario);
+  if (!o.pluginOrder.empty()) names = o.pluginOrder;
+  const std::string base = fs::path(o.scenario).parent_path().string();
+  for (const auto& n : names) loader.load(n, SourceLoc{o.scenario, 0, 0}, base);
+}
+
+class Observer : public RunObserver {
+public:
+  Observer(ResultWriter& w, Progress& p) : w_(w), p_(p) {}
+  void sample(const Simulation& s) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    w_.write(s);
+    outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void progress(const Simulation& s) override { p_.update(s); }
+  bool stopRequested() const override { return gInterrupt.load() != 0; }
+  double outputSeconds = 0;
+
+private:
+  ResultWriter& w_;
+  Progress& p_;
+};
+
+std::string defaultOutput(const Options& o, const DOWorld& w) {
+  if (!o.output.empty()) return o.output;
+  if (!w.system.outputFile.empty()) return w.system.outputFile;
+  return fs::path(o.scenario).stem().string() + ".h5";
+}
+
+} // namespace
+
+int runCommand(const Options& o) {
+  Registry reg;
+  PluginLoader loader(reg);
+  loadScenarioPlugins(o, reg, loader);
+  DOWorld world = readScenario(o.scenario, reg);
+  Assembly a = assemble(world, reg);
+  Simulation& sim = *a.simulation;
+  const std::string out = defaultOutput(o, world);
+  ResultWriter writer(out, sim, loader.describe());
+  Progress progress(o.quiet ? ProgressMode::Never
+                            : o.progress == "always" ? ProgressMode::Always
+                            : o.progress == "never"  ? ProgressMode::Never
+                                                     : ProgressMode::Auto);
+  Observer obs(writer, progress);
+  if (!o.quiet)
+    std::fprintf(stderr, "vedo-sim: %zu bodies, %zu interaction groups, %llu steps of %g s, %d threads -> %s\n",
+                 sim.bodies.size(), sim.groups.size(), (unsigned long long)sim.totalSteps(),
+                 double(sim.dt()), sim.threads(), out.c_str());
+  auto prevInt = std::signal(SIGINT, onSignal);
+  auto prevTerm = std::signal(SIGTERM, onSignal);
+  const std::uint64_t step0 = sim.stepIndex();
+  progress.start(sim);
+  int code = kExitOk;
+  try {
+    a.mediator->run(sim, obs);
+  } catch (const SimulationFault& e) {
+    progress.finish(sim);
+    writer.close();
+    std::fprintf(stderr, "vedo-sim: simulation stopped: %s\nvedo-sim: the frames written up to t = %g s are kept in %s\n",
+                 e.what(), double(sim.time()), out.c_str());
+    code = kExitFault;
+  }
+  std::signal(SIGINT, prevInt);
+  std::signal(SIGTERM, prevTerm);
+  if (code != kExitOk) return code;
+  const bool interrupted = gInterrupt.load() != 0;
+  if (interrupted) obs.sample(sim); // keep the state reached
+  progress.finish(sim);
+  writer.close();
+  const double wall = progress.wallSeconds();
+  const std::uint64_t steps = sim.stepIndex() - step0;
+  const double pss = wall > 0 ? double(steps) * double(sim.bodies.size()) / wall : 0;
+  const auto& tm = sim.timers();
+  const Energies e = sim.energies();
+  std::printf("%s: %llu steps, t = %.6g s, wall %.3f s, %.4g particle-steps/s\n",
+              interrupted ? "interrupted" : "done", (unsigned long long)steps, double(sim.time()),
+              wall, pss);
+  std::printf("  bodies %zu, contacts %llu, interaction instances %llu, neighbour rebuilds %llu, threads %d\n",
+              sim.bodies.size(), (unsigned long long)sim.contactCount(),
+              (unsigned long long)sim.pairCount(), (unsigned long long)sim.rebuilds(), sim.threads());
+  std::printf("  time: contacts %.4f s, motion %.4f s, neighbours %.4f s, output %.4f s\n",
+              tm.detectSolve, tm.motion, tm.neighbours, obs.outputSeconds);
+  std::printf("  energy: kinetic %.6g J (rotational %.6g J), potential %.6g J, elastic %.6g J, dissipated %.6g J\n",
+              double(e.kineticTranslational), double(e.kineticRotational), double(e.potential),
+              double(e.elastic), double(e.dissipated));
+  std::printf("  output: %s\n", out.c_str());
+  return interrupted ? kExitInterrupted : kExitOk;
+}
+
+int checkCommand(const Options& o) {
+  Registry reg;
+  PluginLoader loader(reg);
+  loadScenarioPlugins(o, reg, loader);
+  DOWorld world = readScenario(o.scenario, reg);
+  validate(world, reg);
+  std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n", o.scenario.c_str(),
+              world.models.size(), world.bodies.size(), world.interactions.size(),
+              loader.describe().c_str());
+  return kExitOk;
+}
+
+namespace {
+void printSpecs(const ParamSpecs& specs) {
+  for (const auto& s : specs) {
+    std::string def;
+    std::ostringstream d;
+    if (s.required)
+      d << "required";
+    else if (s.kind == ParamKind::Scalar)
+      d << "default " << s.defaultValue;
+    else if (s.kind == ParamKind::Vector)
+      d << "default [" << s.defaultVector.x() << ", " << s.defaultVector.y() << ", "
+        << s.defaultVector.z() << "]";
+    else
+      d << "default '" << s.defaultText << "'";
+    std::printf("      %-20s %-8s %-28s %-22s %s\n", s.name.c_str(), s.unit.c_str(), d.str().c_str(),
+                s.rangeText().c_str(), s.description.c_str());
+  }
+}
+template <class L> void printFamily(const L& list, const std::string& plugin, const char* what) {
+  for (const auto& kv : list.all()) {
+    if (kv.second.plugin != plugin) continue;
+    std::printf("    %s %s: %s\n", what, kv.first.c_str(), kv.second.description.c_str());
+    printSpecs(kv.second.params);
+  }
+}
+} // namespace
+
+int pluginsCommand(const Options& o) {
+  Registry reg;
+  registerBuiltins(reg);
+  PluginLoader loader(reg);
+  for (const auto& d : o.pluginDirs) loader.addSearchDir(d);
+  loader.loadAll();
+  std::printf("plugin search path:\n");
+  for (const auto& d : loader.searchDirs()) std::printf("  %s\n", d.c_str());
+  std::vector<std::pair<std::string, std::string>> owners{{"kernel", "(built into libvedo-sdk)"}};
+  for (const auto& l : loader.loaded()) owners.push_back({l.name, l.version + "  " + l.path});
+  for (const auto& [name, where] : owners) {
+    std::printf("\n%s  %s\n", name.c_str(), where.c_str());
+    printFamily(reg.shapes, name, "shape");
+    printFamily(reg.motions, name, "behavior");
+    for (const auto& kv : reg.detectors.all()) {
+      if (kv.second.plugin != name) continue;
+      std::printf("    detector %s (%s|%s): %s\n", kv.first.c_str(), kv.second.shapeA.c_str(),
+                  kv.second.shapeB.c_str(), kv.second.description.c_str());
+      printSpecs(kv.second.params);
+    }
+    printFamily(reg.solvers, name, "solver");
+    printFamily(reg.mediators, name, "mediator");
+  }
+  return kExitOk;
+}
+
+} // namespace vedo::host

@@ -1,0 +1,322 @@
+#include "vedo/BroadPhase.hpp"
+
+#include "vedo/Error.hpp"
+#include "vedo/InteractionGroup.hpp"
+#include "vedo/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vedo {
+
+void BroadPhase::configure(const Setup& s) {
+  s_ = s;
+  images_.assign(1, Vec3::Zero());
+  // 27 shifts; index 0 stays the zero shift so that non-periodic runs never
+  // look anything up.
+  for (int z = -1; z <= 1; ++z)
+    for (int y = -1; y <= 1; ++y)
+      for (int x = -1; x <= 1; ++x) {
+        if (!x && !y && !z) continue;
+        const Vec3 L = s_.hi - s_.lo;
+        images_.push_back(Vec3(x * L.x(), y * L.y(), z * L.z()));
+      }
+}
+
+void BroadPhase::setLookup(std::vector<int> lookup, std::size_t nShapes, std::size_t nGroups) {
+  lookup_ = std::move(lookup);
+  nShapes_ = nShapes;
+  nGroups_ = nGroups;
+}
+
+bool BroadPhase::moved(const BodyStore& b) const {
+  if (ref_.size() != b.size()) return true;
+  const Scalar limit = 0.25 * s_.skin * s_.skin;
+  const std::size_t n = b.size();
+  bool any = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    // NaN compares false, so a non-finite position also triggers a rebuild,
+    // where the health check names it.
+    if (!((b.x[k] - ref_[k]).squaredNorm() <= limit)) any = true;
+  }
+  if (any) return true;
+  for (Index k : large_) {
+    const Scalar r = b.radius[k];
+    const Scalar c = std::min<Scalar>(1.0, std::abs(b.q[k].dot(refQ_[k])));
+    const Scalar angle = 2 * std::acos(c);
+    if (angle > 0 && (!std::isfinite(r) || angle * r > 0.5 * s_.skin)) return true;
+  }
+  return false;
+}
+
+namespace {
+std::uint64_t spread(std::uint64_t v) { // 21 bits -> every third bit
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+} // namespace
+
+std::vector<Index> BroadPhase::mortonOrder(const BodyStore& b) const {
+  const std::size_t n = b.size();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<Scalar>::infinity()), hi = -lo;
+  Scalar rmax = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(b.radius[k]) || !b.x[k].allFinite()) continue;
+    lo = lo.cwiseMin(b.x[k]);
+    hi = hi.cwiseMax(b.x[k]);
+    rmax = std::max(rmax, b.radius[k]);
+  }
+  const Scalar cell = std::max<Scalar>(2 * rmax, 1e-300);
+  std::vector<std::pair<std::uint64_t, Index>> key(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t code = ~std::uint64_t(0); // large and unbounded bodies go last
+    if (std::isfinite(b.radius[k]) && b.radius[k] <= largeLimit_ && b.x[k].allFinite()) {
+      const Vec3 c = ((b.x[k] - lo) / cell).cwiseMax(0.0).cwiseMin(2097151.0);
+      code = spread(std::uint64_t(c.x())) | spread(std::uint64_t(c.y())) << 1 |
+             spread(std::uint64_t(c.z())) << 2;
+    }
+    key[k] = {code, Index(k)};
+  }
+  std::stable_sort(key.begin(), key.end(),
+                   [](const auto& a, const auto& c) { return a.first < c.first; });
+  std::vector<Index> perm(n);
+  for (std::size_t k = 0; k < n; ++k) perm[k] = key[k].second;
+  return perm;
+}
+
+void BroadPhase::wrap(BodyStore& b) const {
+  for (int d = 0; d < 3; ++d) {
+    if (!s_.periodic[d]) continue;
+    const Scalar L = s_.hi[d] - s_.lo[d];
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      Scalar& x = b.x[k][d];
+      if (x < s_.lo[d] || x >= s_.hi[d]) {
+        const Scalar shift = std::floor((x - s_.lo[d]) / L) * L;
+        x -= shift;
+        b.x0[k][d] -= shift; // keeps prescribed laws continuous
+      }
+    }
+  }
+}
+
+void BroadPhase::classify(const BodyStore& b) {
+  classified_ = true;
+  // "Large" bodies (walls, sieves, unbounded planes, bodies much bigger than
+  // the typical one) are tested against small ones by their surface distance
+  // instead of being binned, which would make every cell huge.
+  std::vector<Scalar> r;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (std::isfinite(b.radius[k])) r.push_back(b.radius[k]);
+  Scalar median = 0;
+  if (!r.empty()) {
+    std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+    median = r[r.size() / 2];
+  }
+  largeLimit_ = 4 * median;
+}
+
+void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
+                       std::vector<InteractionGroup>& groups) {
+  const std::size_t n = b.size();
+  if (!classified_) classify(b);
+  small_.clear();
+  large_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (std::isfinite(b.radius[k]) && b.radius[k] <= largeLimit_)
+      small_.push_back(Index(k));
+    else
+      large_.push_back(Index(k));
+  }
+  for (auto& g : groups)
+    if (!g.bonded) g.pairs.clear();
+
+  Scalar rmax = 0, gapMax = 0;
+  for (Index k : small_) rmax = std::max(rmax, b.radius[k]);
+  for (auto& g : groups)
+    if (!g.bonded && std::isfinite(g.maxGap)) gapMax = std::max(gapMax, g.maxGap);
+  const Scalar margin = s_.skin;
+
+  auto emit = [&](Index i, Index j, std::uint32_t image) {
+    const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
+    if (code < 0) return;
+    InteractionGroup& g = groups[std::size_t(code >> 1)];
+    if (g.bonded) return;
+    if (b.invMass[i] == 0 && b.invMass[j] == 0) return; // neither can respond
+    if (code & 1) {
+      // j is the group's first shape: swap; the image shift flips sign.
+      std::uint32_t flipped = image;
+      if (image != 0) {
+        const Vec3 s = -images_[image];
+        for (std::uint32_t m = 1; m < images_.size(); ++m)
+          if ((images_[m] - s).squaredNorm() == 0) flipped = m;
+      }
+      g.pairs.push_back({j, i, flipped});
+    } else {
+      g.pairs.push_back({i, j, image});
+    }
+  };
+  auto gapOf = [&](Index i, Index j) {
+    const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
+    return code < 0 ? -1.0 : groups[std::size_t(code >> 1)].maxGap;
+  };
+
+  // Linked cells over the small bodies.
+  if (!small_.empty()) {
+    const Scalar cut = 2 * rmax + margin + gapMax;
+    Vec3 lo = Vec3::Constant(std::numeric_limits<Scalar>::infinity()), hi = -lo;
+    for (Index k : small_) {
+      if (!b.x[k].allFinite())
+        throw SimulationFault("body id " + std::to_string(b.id[k]) + " has a non-finite position");
+      lo = lo.cwiseMin(b.x[k]);
+      hi = hi.cwiseMax(b.x[k]);
+    }
+    std::array<std::int64_t, 3> dims{};
+    Vec3 cell;
+    for (int d = 0; d < 3; ++d) {
+      if (s_.periodic[d]) {
+        lo[d] = s_.lo[d];
+        hi[d] = s_.hi[d];
+        dims[d] = std::int64_t(std::floor((hi[d] - lo[d]) / cut));
+        if (dims[d] < 3)
+          throw Error("the periodic cell along axis " + std::string(1, "xyz"[d]) +
+                      " is shorter than three neighbour-search cells (" + std::to_string(3 * cut) +
+                      " m); enlarge it");
+      } else {
+        dims[d] = std::max<std::int64_t>(1, std::int64_t(std::floor((hi[d] - lo[d]) / cut)) + 1);
+      }
+    }
+    // A few far-flung bodies must not make the grid explode: coarsen it.
+    const std::int64_t cap = std::max<std::int64_t>(64, 4 * std::int64_t(small_.size()));
+    while (dims[0] * dims[1] * dims[2] > cap) {
+      for (int d = 0; d < 3; ++d)
+        if (!s_.periodic[d] && dims[d] > 1) dims[d] = (dims[d] + 1) / 2;
+      if (s_.periodic[0] && s_.periodic[1] && s_.periodic[2]) break;
+    }
+    for (int d = 0; d < 3; ++d)
+      cell[d] = s_.periodic[d] ? (hi[d] - lo[d]) / Scalar(dims[d])
+                               : std::max(cut, (hi[d] - lo[d]) / Scalar(dims[d]) * (1 + 1e-12));
+    const std::size_t ncell = std::size_t(dims[0] * dims[1] * dims[2]);
+    cellStart_.assign(ncell + 1, 0);
+    cellOf_.resize(small_.size());
+    for (std::size_t s = 0; s < small_.size(); ++s) {
+      const Vec3& x = b.x[small_[s]];
+      std::int64_t c[3];
+      for (int d = 0; d < 3; ++d)
+        c[d] = std::clamp<std::int64_t>(std::int64_t((x[d] - lo[d]) / cell[d]), 0, dims[d] - 1);
+      cellOf_[s] = std::size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
+      ++cellStart_[cellOf_[s] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) cellStart_[c + 1] += cellStart_[c];
+    cellBodies_.resize(small_.size());
+    {
+      std::vector<std::size_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+      for (std::size_t s = 0; s < small_.size(); ++s) cellBodies_[fill[cellOf_[s]]++] = small_[s];
+    }
+    // Half stencil: the cell itself (j after i) and 13 forward neighbours.
+    static const int stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
+                                       {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
+                                       {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+    const Vec3 L = s_.hi - s_.lo;
+    for (std::int64_t cz = 0; cz < dims[2]; ++cz)
+      for (std::int64_t cy = 0; cy < dims[1]; ++cy)
+        for (std::int64_t cx = 0; cx < dims[0]; ++cx) {
+          const std::size_t c = std::size_t((cz * dims[1] + cy) * dims[0] + cx);
+          const std::size_t a0 = cellStart_[c], a1 = cellStart_[c + 1];
+          if (a0 == a1) continue;
+          for (std::size_t a = a0; a < a1; ++a) {
+            const Index i = cellBodies_[a];
+            for (std::size_t e = a + 1; e < a1; ++e) {
+              const Index j = cellBodies_[e];
+              const Scalar gmax = gapOf(i, j);
+              if (gmax < 0) continue;
+              const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
+              if ((b.x[i] - b.x[j]).squaredNorm() < reach * reach) emit(i, j, 0);
+            }
+          }
+          for (const auto& st : stencil) {
+            std::int64_t nc[3] = {cx + st[0], cy + st[1], cz + st[2]};
+            int shift[3] = {0, 0, 0};
+            bool inside = true;
+            for (int d = 0; d < 3; ++d) {
+              if (nc[d] >= 0 && nc[d] < dims[d]) continue;
+              if (!s_.periodic[d]) {
+                inside = false;
+                break;
+              }
+              // The neighbour cell lies across the periodic boundary: j's
+              // image is shifted by one cell length.
+              shift[d] = nc[d] < 0 ? -1 : 1;
+              nc[d] = (nc[d] + dims[d]) % dims[d];
+            }
+            if (!inside) continue;
+            const std::size_t c2 = std::size_t((nc[2] * dims[1] + nc[1]) * dims[0] + nc[0]);
+            if (c2 == c && !shift[0] && !shift[1] && !shift[2]) continue;
+            const std::uint32_t image =
+                imageIndex(shift[0], shift[1], shift[2]);
+            const Vec3 sv(shift[0] * L.x(), shift[1] * L.y(), shift[2] * L.z());
+            for (std::size_t a = a0; a < a1; ++a) {
+              const Index i = cellBodies_[a];
+              for (std::size_t e = cellStart_[c2]; e < cellStart_[c2 + 1]; ++e) {
+                const Index j = cellBodies_[e];
+                const Scalar gmax = gapOf(i, j);
+                if (gmax < 0) continue;
+                const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
+                if ((b.x[i] - (b.x[j] + sv)).squaredNorm() < reach * reach) emit(i, j, image);
+              }
+            }
+          }
+        }
+  }
+
+  // Large bodies against small ones by surface distance, and among themselves.
+  for (Index L : large_) {
+    const ShapeKind& sk = shapes[b.shape[L]];
+    const Scalar* row = sk.table.row(b.shapeRow[L]);
+    for (Index s : small_) {
+      const Scalar gmax = gapOf(s, L);
+      if (gmax < 0) continue;
+      if (b.invMass[s] == 0 && b.invMass[L] == 0) continue;
+      if (sk.type->surfaceDistance(b, L, row, b.x[s]) < b.radius[s] + margin + gmax) emit(s, L, 0);
+    }
+  }
+  for (std::size_t a = 0; a < large_.size(); ++a)
+    for (std::size_t c = a + 1; c < large_.size(); ++c) {
+      const Index i = large_[a], j = large_[c];
+      const Scalar gmax = gapOf(i, j);
+      if (gmax < 0) continue;
+      const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
+      if (!std::isfinite(reach) || (b.x[i] - b.x[j]).squaredNorm() < reach * reach)
+        emit(i, j, 0);
+    }
+
+  ref_ = b.x;
+  refQ_ = b.q;
+  ++rebuilds_;
+}
+
+std::uint32_t BroadPhase::imageIndex(int sx, int sy, int sz) const {
+  if (!sx && !sy && !sz) return 0;
+  const int k = (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1); // 0..26 with 13 = zero
+  return std::uint32_t(k < 13 ? k + 1 : k);
+}
+
+std::uint32_t BroadPhase::nearestImage(const Vec3& xi, const Vec3& xj) const {
+  std::uint32_t best = 0;
+  Scalar bd = (xi - xj).squaredNorm();
+  for (std::uint32_t m = 1; m < images_.size(); ++m) {
+    const Scalar d = (xi - (xj + images_[m])).squaredNorm();
+    if (d < bd) {
+      bd = d;
+      best = m;
+    }
+  }
+  return best;
+}
+
+} // namespace vedo

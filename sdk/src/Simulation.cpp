@@ -1,0 +1,386 @@
+#include "vedo/Simulation.hpp"
+
+#include "vedo/Error.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <unordered_map>
+
+namespace vedo {
+
+namespace {
+// Pairs per batch call: small enough that the records stay in L1/L2 between
+// the detector writing them and the solver reading them.
+constexpr std::size_t kChunk = 256;
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::uint64_t pairKey(BodyId a, BodyId b) { return (std::uint64_t(a) << 32) ^ std::uint64_t(b); }
+} // namespace
+
+struct Simulation::ThreadScratch {
+  std::vector<Contact> contacts;
+  std::vector<std::uint8_t> wasLive;
+  std::vector<Vec3> f, t; // private accumulators of threads other than the first
+  std::vector<SolveTotals> totals;
+  std::vector<std::uint64_t> records;
+  Scalar worst = 0;
+  Index worstI = kNoIndex, worstJ = kNoIndex;
+  Scalar exchanged = 0;
+  std::exception_ptr error;
+};
+
+Simulation::Simulation() = default;
+Simulation::~Simulation() = default;
+
+int Simulation::threads() const { return omp_get_max_threads(); }
+
+void Simulation::configure(Scalar dt, std::uint64_t nSteps, std::uint64_t outEvery,
+                           const Vec3& field, std::uint64_t seed, Scalar skin,
+                           Scalar maxOverlapRatio, int sortEvery,
+                           const std::array<bool, 3>& periodic, const Vec3& boxLo,
+                           const Vec3& boxHi) {
+  dt_ = dt;
+  nSteps_ = nSteps;
+  outEvery_ = std::max<std::uint64_t>(1, outEvery);
+  field_ = field;
+  seed_ = seed;
+  maxOverlapRatio_ = maxOverlapRatio;
+  sortEvery_ = sortEvery;
+  BroadPhase::Setup s;
+  s.skin = skin;
+  s.periodic = periodic;
+  s.lo = boxLo;
+  s.hi = boxHi;
+  broad_.configure(s);
+}
+
+MotionContext Simulation::motionContext() const {
+  MotionContext c;
+  c.t = t_;
+  c.dt = dt_;
+  c.step = step_;
+  c.fieldAcceleration = field_;
+  c.seed = seed_;
+  return c;
+}
+
+Index Simulation::indexOf(BodyId id) const {
+  return id < idToIndex_.size() ? idToIndex_[id] : kNoIndex;
+}
+
+void Simulation::rebuildIdMap() {
+  BodyId maxId = 0;
+  for (BodyId id : bodies.id) maxId = std::max(maxId, id);
+  idToIndex_.assign(std::size_t(maxId) + 1, kNoIndex);
+  for (std::size_t k = 0; k < bodies.size(); ++k) idToIndex_[bodies.id[k]] = Index(k);
+  for (auto& m : motions) m.bodies.clear();
+  for (std::size_t k = 0; k < bodies.size(); ++k) motions[bodies.motion[k]].bodies.push_back(Index(k));
+}
+
+void Simulation::initialize() {
+  const int nt = threads();
+  scratch_.clear();
+  for (int k = 0; k < nt; ++k) scratch_.push_back(std::make_unique<ThreadScratch>());
+  broad_.classify(bodies);
+  rebuildIdMap();
+  refreshNeighbours(true);
+  computeImpacts();
+}
+
+void Simulation::refreshNeighbours(bool force) {
+  if (!force && !broad_.moved(bodies)) return;
+  const auto t0 = Clock::now();
+  checkHealth();
+  // Carry contact history across the rebuild, keyed by the pair of body ids
+  // (indices change when bodies are re-sorted).
+  std::vector<std::unordered_map<std::uint64_t, std::size_t>> carried(groups.size());
+  std::vector<std::vector<Scalar>> oldState(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    InteractionGroup& G = groups[g];
+    if (G.bonded || G.stateSize == 0) continue;
+    const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
+    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
+      bool any = false;
+      for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
+      if (!any) continue;
+      const std::size_t at = oldState[g].size();
+      oldState[g].insert(oldState[g].end(), G.state.begin() + std::ptrdiff_t(p * block),
+                         G.state.begin() + std::ptrdiff_t((p + 1) * block));
+      for (unsigned m = 0; m < G.maxPoints; ++m) oldState[g].push_back(G.live[p * G.maxPoints + m]);
+      carried[g][pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j])] = at;
+    }
+  }
+
+  broad_.wrap(bodies);
+  if (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0) {
+    bodies.permute(broad_.mortonOrder(bodies));
+    rebuildIdMap();
+  }
+  broad_.build(bodies, shapes, groups);
+
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    InteractionGroup& G = groups[g];
+    if (G.bonded) {
+      // Bonds are explicit: re-index them, never search for them.
+      G.pairs.resize(G.bondIds.size());
+      for (std::size_t p = 0; p < G.bondIds.size(); ++p) {
+        const Index i = indexOf(G.bondIds[p].first), j = indexOf(G.bondIds[p].second);
+        G.pairs[p] = {i, j, broad_.nearestImage(bodies.x[i], bodies.x[j])};
+      }
+      if (G.state.size() != G.slots() * G.stateSize) {
+        G.state.assign(G.slots() * G.stateSize, 0.0);
+        G.live.assign(G.slots(), 0);
+      }
+      continue;
+    }
+    const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
+    G.state.assign(G.pairs.size() * block, 0.0);
+    G.live.assign(G.slots(), 0);
+    if (G.stateSize == 0) continue;
+    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
+      auto it = carried[g].find(pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]));
+      if (it == carried[g].end()) continue;
+      const Scalar* src = oldState[g].data() + it->second;
+      std::copy(src, src + block, G.state.begin() + std::ptrdiff_t(p * block));
+      for (unsigned m = 0; m < G.maxPoints; ++m)
+        G.live[p * G.maxPoints + m] = std::uint8_t(src[block + m]);
+    }
+  }
+  timers_.neighbours += since(t0);
+}
+
+void Simulation::computeImpacts() {
+  const auto t0 = Clock::now();
+  const std::size_t n = bodies.size();
+  const int nt = int(scratch_.size());
+  for (auto& s : scratch_) {
+    s->totals.assign(groups.size(), SolveTotals{});
+    s->records.assign(groups.size(), 0);
+    s->worst = 0;
+    s->worstI = s->worstJ = kNoIndex;
+    s->error = nullptr;
+  }
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    ThreadScratch& S = *scratch_[std::size_t(tid)];
+    Vec3* F = bodies.f.data();
+    Vec3* T = bodies.t.data();
+    if (tid > 0) {
+      S.f.assign(n, Vec3::Zero());
+      S.t.assign(n, Vec3::Zero());
+      F = S.f.data();
+      T = S.t.data();
+    } else {
+      std::fill(bodies.f.begin(), bodies.f.end(), Vec3::Zero());
+      std::fill(bodies.t.begin(), bodies.t.end(), Vec3::Zero());
+    }
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      InteractionGroup& G = groups[g];
+      const std::size_t npairs = G.pairs.size();
+      const std::size_t nchunks = (npairs + kChunk - 1) / kChunk;
+      const unsigned mp = G.maxPoints, ss = G.stateSize;
+      if (S.contacts.size() < kChunk * mp) S.contacts.resize(kChunk * mp);
+      if (S.wasLive.size() < kChunk * mp) S.wasLive.resize(kChunk * mp);
+      InteractionContext ctx;
+      ctx.bodies = &bodies;
+      ctx.shapeA = &shapes[G.shapeA].table;
+      ctx.shapeB = &shapes[G.shapeB].table;
+      ctx.images = broad_.images().data();
+      ctx.t = t_;
+      ctx.dt = dt_;
+      ctx.step = step_;
+      ctx.maxGap = G.maxGap;
+      // Static schedule: the chunk -> thread map, and so every sum, is the
+      // same from run to run for a given thread count.
+#pragma omp for schedule(static) nowait
+      for (std::size_t c = 0; c < nchunks; ++c) {
+        if (S.error) continue;
+        try {
+          const std::size_t base = c * kChunk, cnt = std::min(kChunk, npairs - base);
+          ContactBuffer buf(S.contacts.data(), kChunk * mp);
+          G.detector->detect(ctx, G.pairs.data() + base, Index(base), cnt, buf);
+          Contact* rec = buf.data();
+          const std::size_t nr = buf.size();
+          const std::size_t s0 = base * mp, ns = cnt * mp;
+          if (ss > 0) {
+            std::copy(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns),
+                      S.wasLive.begin());
+            std::fill(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns), 0);
+            for (std::size_t r = 0; r < nr; ++r) {
+              const Index sl = rec[r].slot;
+              if (!S.wasLive[sl - s0]) {
+                Scalar* st = G.state.data() + std::size_t(sl) * ss;
+                std::fill(st, st + ss, 0.0);
+                G.solver->onCreate(ctx, rec[r], st);
+              }
+              G.live[sl] = 1;
+            }
+          }
+          G.solver->solve(ctx, rec, nr, G.state.data(), S.totals[g]);
+          if (ss > 0) {
+            // Contacts that ended lose their history.
+            for (std::size_t k = 0; k < ns; ++k)
+              if (S.wasLive[k] && !G.live[s0 + k]) {
+                Scalar* st = G.state.data() + (s0 + k) * ss;
+                std::fill(st, st + ss, 0.0);
+              }
+          }
+          S.records[g] += nr;
+          const bool checkOverlap = !G.bonded;
+          for (std::size_t r = 0; r < nr; ++r) {
+            const Contact& k = rec[r];
+            F[k.i] += k.force;
+            F[k.j] -= k.force;
+            T[k.i] += k.ri.cross(k.force) + k.couple;
+            T[k.j] -= k.rj.cross(k.force) + k.couple;
+            if (checkOverlap) {
+              const Scalar ratio =
+                  k.overlap / std::min(bodies.radius[k.i], bodies.radius[k.j]);
+              if (!(ratio <= S.worst)) {
+                S.worst = ratio;
+                S.worstI = k.i;
+                S.worstJ = k.j;
+              }
+            }
+          }
+        } catch (...) {
+          S.error = std::current_exception();
+        }
+      }
+    }
+    if (nt > 1) {
+#pragma omp barrier
+      // Deterministic reduction: thread buffers are added in thread order.
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) {
+        for (int o = 1; o < nt; ++o) {
+          bodies.f[k] += scratch_[std::size_t(o)]->f[k];
+          bodies.t[k] += scratch_[std::size_t(o)]->t[k];
+        }
+      }
+    }
+  }
+  worstOverlap_ = 0;
+  worstI_ = worstJ_ = kNoIndex;
+  for (auto& g : groups) {
+    g.totals = SolveTotals{};
+    g.contactsNow = 0;
+  }
+  for (auto& s : scratch_) {
+    if (s->error) std::rethrow_exception(s->error);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      groups[g].totals.add(s->totals[g]);
+      groups[g].contactsNow += s->records[g];
+    }
+    if (!(s->worst <= worstOverlap_)) {
+      worstOverlap_ = s->worst;
+      worstI_ = s->worstI;
+      worstJ_ = s->worstJ;
+    }
+  }
+  for (auto& g : groups) dissipated_ += g.totals.dissipated;
+  timers_.detectSolve += since(t0);
+}
+
+void Simulation::moveBodies(bool firstHalf) {
+  const auto t0 = Clock::now();
+  const MotionContext mc = motionContext();
+  Scalar exchanged = 0;
+  for (auto& m : motions) {
+    const std::size_t n = m.bodies.size();
+    if (n == 0) continue;
+    const int nt = n > 4096 ? int(scratch_.size()) : 1;
+    Scalar sum = 0;
+    std::exception_ptr err;
+#pragma omp parallel num_threads(nt) reduction(+ : sum)
+    {
+      const int tid = omp_get_thread_num(), cnt = omp_get_num_threads();
+      const std::size_t lo = n * std::size_t(tid) / std::size_t(cnt);
+      const std::size_t hi = n * std::size_t(tid + 1) / std::size_t(cnt);
+      try {
+        if (hi > lo)
+          sum += firstHalf ? m.motion->kickDrift(mc, bodies, m.bodies.data() + lo, hi - lo)
+                           : m.motion->kick(mc, bodies, m.bodies.data() + lo, hi - lo);
+      } catch (...) {
+#pragma omp critical
+        err = std::current_exception();
+      }
+    }
+    if (err) std::rethrow_exception(err);
+    exchanged += sum;
+  }
+  exchanged_ += exchanged;
+  timers_.motion += since(t0);
+}
+
+void Simulation::step() {
+  // Fig. 10 of the paper, in velocity-Verlet form: the first half kick and
+  // drift use the impacts of the previous round, then contact status is
+  // refreshed, impacts (contacts, then fields inside the motion laws) are
+  // computed at the new positions, and the second half kick completes the move.
+  moveBodies(true);
+  t_ = Scalar(step_ + 1) * dt_;
+  ++step_;
+  refreshNeighbours(false);
+  computeImpacts();
+  moveBodies(false);
+  if (worstOverlap_ > maxOverlapRatio_) {
+    std::ostringstream s;
+    s << "step " << step_ << ", t = " << t_ << " s: bodies " << bodies.id[worstI_] << " and "
+      << bodies.id[worstJ_] << " overlap by " << worstOverlap_
+      << " of the smaller radius (limit max_overlap_ratio = " << maxOverlapRatio_
+      << "); the time step is probably too large for the stiffness";
+    throw SimulationFault(s.str());
+  }
+}
+
+void Simulation::checkHealth() {
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies.x[k].allFinite() && bodies.v[k].allFinite() && bodies.w[k].allFinite()) continue;
+    std::ostringstream s;
+    s << "step " << step_ << ", t = " << t_ << " s: body id " << bodies.id[k] << " (model "
+      << (bodies.model[k] < modelNames.size() ? modelNames[bodies.model[k]] : "?")
+      << ") has a non-finite position or velocity; the run blew up";
+    throw SimulationFault(s.str());
+  }
+}
+
+Energies Simulation::energies() const {
+  Energies e;
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies.invMass[k] == 0) continue;
+    const Scalar m = bodies.mass[k];
+    e.kineticTranslational += 0.5 * m * bodies.v[k].squaredNorm();
+    const Vec3 wb = bodies.q[k].conjugate() * bodies.w[k];
+    e.kineticRotational += 0.5 * wb.dot(bodies.inertia[k].cwiseProduct(wb));
+    e.potential -= m * field_.dot(bodies.x[k]);
+  }
+  for (const auto& g : groups) e.elastic += g.totals.elasticEnergy;
+  e.dissipated = dissipated_;
+  e.exchanged = exchanged_;
+  return e;
+}
+
+std::uint64_t Simulation::contactCount() const {
+  std::uint64_t c = 0;
+  for (const auto& g : groups) c += g.contactsNow;
+  return c;
+}
+
+std::uint64_t Simulation::pairCount() const {
+  std::uint64_t c = 0;
+  for (const auto& g : groups) c += g.pairs.size();
+  return c;
+}
+
+} // namespace vedo

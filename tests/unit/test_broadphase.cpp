@@ -1,0 +1,111 @@
+#include "TestKinds.hpp"
+
+#include <catch2/catch.hpp>
+#include <random>
+#include <set>
+
+using namespace vedo;
+using namespace vedo::test;
+
+namespace {
+Registry& reg() {
+  static Registry r;
+  static bool once = false;
+  if (!once) {
+    registerTestKinds(r);
+    once = true;
+  }
+  return r;
+}
+
+std::set<std::pair<BodyId, BodyId>> listed(const Simulation& s) {
+  std::set<std::pair<BodyId, BodyId>> out;
+  for (const auto& g : s.groups)
+    for (const auto& p : g.pairs) {
+      const BodyId a = s.bodies.id[p.i], b = s.bodies.id[p.j];
+      out.insert({std::min(a, b), std::max(a, b)});
+    }
+  return out;
+}
+} // namespace
+
+TEST_CASE("linked cells find exactly the pairs within reach (against brute force)") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3> x;
+  for (int k = 0; k < 1500; ++k) x.push_back(Vec3(u(rng), u(rng), 0.3 * u(rng)));
+  DOWorld w = ballWorld(x, 0.01, 1e-5, 1e-4);
+  w.system.skin = 0.004;
+  Assembly a = assemble(w, reg());
+  const Simulation& s = *a.simulation;
+  std::set<std::pair<BodyId, BodyId>> brute;
+  for (std::size_t i = 0; i < s.bodies.size(); ++i)
+    for (std::size_t j = i + 1; j < s.bodies.size(); ++j)
+      if ((s.bodies.x[i] - s.bodies.x[j]).norm() < 0.02 + 0.004) {
+        const BodyId p = s.bodies.id[i], q = s.bodies.id[j];
+        brute.insert({std::min(p, q), std::max(p, q)});
+      }
+  CHECK(brute.size() > 100);
+  CHECK(listed(s) == brute);
+}
+
+TEST_CASE("periodic boundaries: pairs across the cell are found with the right image") {
+  // A row of touching balls spanning a periodic x extent: the last touches the first.
+  std::vector<Vec3> x;
+  const int n = 20;
+  const double L = 1.0, r = 0.5 * L / n * 1.001; // slightly overlapping neighbours
+  for (int k = 0; k < n; ++k) x.push_back(Vec3((k + 0.5) * L / n, 0.5, 0.5));
+  DOWorld w = ballWorld(x, r, 1e-5, 1e-3);
+  w.system.periodic = {true, true, true};
+  w.system.boxLo = Vec3::Zero();
+  w.system.boxHi = Vec3(L, 0.3, 0.3 + 0.0);
+  w.system.boxHi = Vec3(L, 1, 1);
+  w.system.skin = 0.001;
+  Assembly a = assemble(w, reg());
+  Simulation& s = *a.simulation;
+  CHECK(s.contactCount() == std::uint64_t(n)); // n - 1 inside + 1 across the boundary
+  // The ring is in equilibrium: every ball feels two equal and opposite pushes.
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) CHECK(s.bodies.f[k].norm() < 1e-9);
+  // A ball moved across the boundary is wrapped back at the next rebuild.
+  s.bodies.v[s.indexOf(1)] = Vec3(-1.0, 0, 0);
+  for (int k = 0; k < 200; ++k) s.step();
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    CHECK(s.bodies.x[k].x() >= -0.01);
+    CHECK(s.bodies.x[k].x() <= L + 0.01);
+  }
+}
+
+TEST_CASE("contact history survives neighbour rebuilds and spatial re-sorting") {
+  // Two overlapping balls drifting together through many rebuilds: the
+  // counting law's history must equal the number of steps in contact.
+  std::vector<Vec3> x{Vec3(0, 0, 0), Vec3(0.0199, 0, 0)};
+  for (int k = 0; k < 50; ++k) x.push_back(Vec3(0.1 + 0.05 * k, 0.3, 0)); // bystanders
+  DOWorld w = ballWorld(x, 0.01, 1e-4, 1.0);
+  w.system.skin = 0.002;
+  w.interactions[0].params["k"] = rawNumber(0.0); // no force: they keep overlapping
+  Assembly a = assemble(w, reg());
+  Simulation& s = *a.simulation;
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) s.bodies.v[k] = Vec3(0.37, 0.11, 0);
+  const int steps = 300;
+  for (int k = 0; k < steps; ++k) s.step();
+  CHECK(s.rebuilds() > 10);
+  const Index i = s.indexOf(1), j = s.indexOf(2);
+  double found = -1;
+  for (const auto& g : s.groups)
+    for (std::size_t p = 0; p < g.pairs.size(); ++p)
+      if ((g.pairs[p].i == i && g.pairs[p].j == j) || (g.pairs[p].i == j && g.pairs[p].j == i))
+        found = g.state[p];
+  CHECK(found == steps + 1); // + the evaluation at t0
+}
+
+TEST_CASE("blow-ups stop the run with a message naming the bodies and the time") {
+  std::vector<Vec3> x{Vec3(0, 0, 0), Vec3(0.015, 0, 0)};
+  DOWorld w = ballWorld(x, 0.01, 1e-4, 1.0);
+  w.interactions[0].params["k"] = rawNumber(0.0);
+  w.system.maxOverlapRatio = 0.4;
+  Assembly a = assemble(w, reg());
+  Simulation& s = *a.simulation;
+  s.bodies.v[s.indexOf(1)] = Vec3(10, 0, 0);
+  CHECK_THROWS_WITH([&] { for (int k = 0; k < 100; ++k) s.step(); }(),
+                    Catch::Contains("bodies") && Catch::Contains("overlap") && Catch::Contains("t = "));
+}
