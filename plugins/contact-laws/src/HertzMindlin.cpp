@@ -6,8 +6,8 @@ namespace vedo::laws {
 
 ParamSpecs HertzMindlin::specs() {
   return {
-      exclusiveMin(requiredScalar("youngs_modulus", "Pa", 0, kInf,
-                                  "Young's modulus E of both bodies")),
+      exclusiveMin(
+          requiredScalar("youngs_modulus", "Pa", 0, kInf, "Young's modulus E of both bodies")),
       exclusiveMin(requiredScalar("poisson_ratio", "-", -1, 0.5, "Poisson's ratio nu")),
       exclusiveMin(requiredScalar("restitution", "-", 0, 1, "coefficient of restitution e")),
       requiredScalar("friction", "-", 0, kInf, "Coulomb friction coefficient mu"),
@@ -90,7 +90,13 @@ void HertzMindlin::solve(const InteractionContext& ctx, Contact* contacts, std::
     hist[2] = xi.z();
     c.force = fn * nrm + ft;
     // Hertz: integral of 4/3 Y* sqrt(R*) d^1.5 = 2/5 k_n delta^2.
-    energy += 0.4 * kn * delta * delta + 0.5 * kt * xi.squaredNorm();
+    const Scalar xi2 = xi.squaredNorm();
+    energy += 0.4 * kn * delta * delta + 0.5 * kt * xi2;
+    // 1/2 k_t(delta) |xi|^2 is not a potential: when k_t changes with the
+    // overlap, the spring energy changes by 1/2 |xi|^2 dk_t without work.
+    // Booking -1/2 |xi|^2 dk_t (dk_t = -k_t v_n dt / (2 delta)) keeps
+    // kinetic + elastic + dissipated constant; it is of either sign.
+    dissipated += 0.25 * kt * xi2 * vn * dt / delta;
     ++active; // delta > 0 always carries the elastic force
   }
   totals.elasticEnergy += energy;
