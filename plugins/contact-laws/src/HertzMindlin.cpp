@@ -30,6 +30,16 @@ HertzMindlin::HertzMindlin(const Params& p) {
   gt0_ = g0 * std::sqrt(8 * gStar_);
 }
 
+namespace {
+// Out of line so that the message building stays out of the hot loop.
+[[noreturn]] __attribute__((noinline, cold)) void flatContact(const BodyStore& b,
+                                                              const Contact& c) {
+  throw SimulationFault("hertz-mindlin: contact with infinite curvature radius (flat on flat) "
+                        "between bodies " +
+                        std::to_string(b.id[c.i]) + " and " + std::to_string(b.id[c.j]));
+}
+} // namespace
+
 void HertzMindlin::solve(const InteractionContext& ctx, Contact* contacts, std::size_t n,
                          Scalar* state, SolveTotals& totals) const {
   const BodyStore& b = *ctx.bodies;
@@ -51,13 +61,15 @@ void HertzMindlin::solve(const InteractionContext& ctx, Contact* contacts, std::
       hist[0] = hist[1] = hist[2] = 0;
       continue;
     }
-    if (!(c.radius < kInf))
-      throw SimulationFault("hertz-mindlin: contact with infinite curvature radius (flat on "
-                            "flat) between bodies " +
-                            std::to_string(b.id[c.i]) + " and " + std::to_string(b.id[c.j]));
+    if (!(c.radius < kInf)) flatContact(b, c);
     const Vec3 nrm = c.n;
+    // One division: r = 1/(s (1/m_i + 1/m_j)) gives sqrt(s m*) = s sqrt(r)
+    // and 1/s = r (1/m_i + 1/m_j).
     const Scalar s = std::sqrt(c.radius * delta);
-    const Scalar sm = std::sqrt(s / (invMass[c.i] + invMass[c.j]));
+    const Scalar imSum = invMass[c.i] + invMass[c.j];
+    const Scalar r = 1 / (s * imSum);
+    const Scalar sm = s * std::sqrt(r);
+    const Scalar invS = r * imSum;
     const Scalar kn = kn0_ * s, kt = kt0_ * s;
     const Scalar gn = gn0_ * sm, gt = gt0_ * sm;
 
@@ -94,9 +106,10 @@ void HertzMindlin::solve(const InteractionContext& ctx, Contact* contacts, std::
     energy += 0.4 * kn * delta * delta + 0.5 * kt * xi2;
     // 1/2 k_t(delta) |xi|^2 is not a potential: when k_t changes with the
     // overlap, the spring energy changes by 1/2 |xi|^2 dk_t without work.
-    // Booking -1/2 |xi|^2 dk_t (dk_t = -k_t v_n dt / (2 delta)) keeps
-    // kinetic + elastic + dissipated constant; it is of either sign.
-    dissipated += 0.25 * kt * xi2 * vn * dt / delta;
+    // Booking -1/2 |xi|^2 dk_t (dk_t = -k_t v_n dt / (2 delta), and
+    // k_t / delta = kt0 R* / s) keeps kinetic + elastic + dissipated
+    // constant; it is of either sign.
+    dissipated += 0.25 * kt0_ * c.radius * invS * xi2 * vn * dt;
     ++active; // delta > 0 always carries the elastic force
   }
   totals.elasticEnergy += energy;
