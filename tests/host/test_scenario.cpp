@@ -239,7 +239,7 @@ TEST_CASE("scenario: a full scenario reads into the expected DOWorld") {
   CHECK(i0.groupA == "grains");
   CHECK(i0.solver == "hertz-mindlin");
   CHECK(i0.params.at("youngs_modulus").scalar == 5e6);
-  CHECK(i0.params.at("poisson_ratio").loc.str() == "s.yaml:28:53");
+  CHECK(i0.params.at("poisson_ratio").loc.str() == "s.yaml:28:50");
   CHECK(i0.bonds.kind == vedo::BondRule::Kind::None);
   const auto& i1 = w.interactions[1];
   CHECK(i1.groupB == "walls");
@@ -252,7 +252,7 @@ TEST_CASE("scenario: defaults and other accepted forms") {
   std::string t = withLine(6, "");                                          // no output: defaults
   t = withLine(7, "  mediator: {name: explicit, params: {threads: 2}}", t); // replaces mediator
   t = withLine(19, "  - {model: ball, position: [0, 0, 1.5], orientation: [2, 0, 0, 0]}", t);
-  t = withLine(30, "    bonds: {initial-neighbours: {tolerance: 0.01}}", t);
+  t = withLine(31, "    bonds: {initial-neighbours: {tolerance: 0.01}}", t); // line 32 before
   const vedo::DOWorld w =
       vedo::host::readScenarioText(t, "dir/run-7.yaml", dataDir().string(), registry());
   CHECK(w.system.outputFile == "run-7.h5");
@@ -365,7 +365,7 @@ TEST_CASE("scenario: unknown solver, model and motion law") {
   requireAt(e, "s.yaml", 20, 13);
   CHECK_THAT(e.message(), Contains("unknown model 'bal'") && Contains("'ball'"));
   e = errorOf(withLine(17, "  wall: {shape: plane, behavior: fixd, group: walls}"));
-  requireAt(e, "s.yaml", 17, 35);
+  requireAt(e, "s.yaml", 17, 34);
   CHECK_THAT(e.message(), Contains("'fixed'"));
 }
 
@@ -385,7 +385,7 @@ TEST_CASE("scenario: a data file's radius must be the model's") {
 
 TEST_CASE("scenario: a missing data file is reported at its path") {
   const auto e = errorOf(withLine(24, "  - file: {path: none.txt, model: ball}"));
-  requireAt(e, "s.yaml", 24, 19);
+  requireAt(e, "s.yaml", 24, 18);
   CHECK_THAT(e.message(), Contains("none.txt"));
 }
 
@@ -397,8 +397,8 @@ TEST_CASE("scenario: a given id that clashes with a position id") {
 }
 
 TEST_CASE("scenario: a bond to a body that does not exist") {
-  const auto e = errorOf(withLine(31, "    bonds: {list: [[100, 99]]}"));
-  requireAt(e, "s.yaml", 31, 26);
+  const auto e = errorOf(withLine(32, "    bonds: {list: [[100, 99]]}"));
+  requireAt(e, "s.yaml", 32, 26);
   CHECK_THAT(e.message(), Contains("expected the id of a body"));
 }
 
@@ -413,10 +413,10 @@ TEST_CASE("scenario: a bounded shape needs a density; an unbounded one does not"
 TEST_CASE("scenario: orientation and axis exclude each other; zero ones are rejected") {
   auto e = errorOf(withLine(
       21, "  - {model: wall, position: [0, 0, 0], axis: [1, 0, 0], orientation: [1, 0, 0, 0]}"));
-  requireAt(e, "s.yaml", 21, 41);
-  CHECK_THAT(e.message(), Contains("not both"));
+  requireAt(e, "s.yaml", 21, 57);
+  CHECK_THAT(e.message(), Contains("not both") && Contains("'axis' at s.yaml:21:40"));
   e = errorOf(withLine(21, "  - {model: wall, position: [0, 0, 0], orientation: [0, 0, 0, 0]}"));
-  requireAt(e, "s.yaml", 21, 54);
+  requireAt(e, "s.yaml", 21, 53);
 }
 
 TEST_CASE("scenario: generator entries hold only their key") {
@@ -433,7 +433,7 @@ TEST_CASE("scenario: unknown lattice type and top-level key") {
   requireAt(e, "s.yaml", 22, 34);
   CHECK_THAT(e.message(), Contains("'fcc'"));
   e = errorOf(kScenario + "interaction: []\n");
-  requireAt(e, "s.yaml", 32, 1);
+  requireAt(e, "s.yaml", 33, 1);
   CHECK_THAT(e.message(), Contains("did you mean 'interactions'"));
 }
 

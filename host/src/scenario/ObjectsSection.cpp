@@ -60,9 +60,14 @@ void readBody(Context& c, const Entry& item) {
   if (const Entry* w = m.find("angular_velocity")) b.angularVelocity = vector3(*w);
   const Entry* q = m.find("orientation");
   const Entry* axis = m.find("axis");
-  if (q && axis)
-    fail(axis->keyLoc, item.path + ": give 'orientation' or 'axis', not both (orientation at " +
-                           q->keyLoc.str() + ")");
+  if (q && axis) { // point at the second one: the first was fine on its own
+    const bool axisLast = std::make_pair(axis->keyLoc.line, axis->keyLoc.column) >
+                          std::make_pair(q->keyLoc.line, q->keyLoc.column);
+    const Entry& later = axisLast ? *axis : *q;
+    const Entry& earlier = axisLast ? *q : *axis;
+    fail(later.keyLoc, item.path + ": give 'orientation' or 'axis', not both ('" + earlier.key +
+                           "' at " + earlier.keyLoc.str() + ")");
+  }
   if (q) b.orientation = orientationOf(*q);
   if (axis) b.orientation = axisOrientation(*axis);
   if (const Entry* id = m.find("id")) {

@@ -127,7 +127,7 @@ double number(const Entry& e) {
   const std::string* s = plainScalar(e);
   if (!s) expected(e, "a number");
   if (auto v = parseReal(*s)) return *v;
-  expected(e, "a finite number");
+  expected(e, parseReal(*s, true) ? "a finite number" : "a number");
 }
 
 double positive(const Entry& e, const std::string& unit) {
