@@ -25,7 +25,8 @@ DOModel readModel(Context& c, const Entry& e) {
   DOModel model;
   model.name = e.key;
   model.loc = e.keyLoc;
-  const MapView m(e, {}); // keys: the fixed ones plus the shape's parameters
+  // Keys: the fixed ones plus the shape's parameters.
+  const MapView m(e, {}, "a model {shape: ..., density: ..., ...}");
   const Entry& shape = m.require("shape", "the shape's name");
   model.shape = text(shape, "a shape name");
   model.shapeLoc = shape.loc;
@@ -64,8 +65,9 @@ DOModel readModel(Context& c, const Entry& e) {
 } // namespace
 
 void readModels(Context& c, const Entry& e) {
-  const MapView m(e, {});
-  if (m.entries().empty()) expected(e, "a map of models (name: {shape: ..., ...})");
+  const std::string what = "at least one model (name: {shape: ..., ...})";
+  const MapView m(e, {}, what);
+  if (m.entries().empty()) expected(e, what);
   for (const Entry& me : m.entries()) c.world.models.push_back(readModel(c, me));
 }
 

@@ -87,7 +87,8 @@ std::array<int, 3> cellCounts(const Entry& e) {
 }
 
 void readLattice(Context& c, const Entry& e) {
-  const MapView m(e, {"model", "type", "origin", "spacing", "count", "velocity"});
+  const MapView m(e, {"model", "type", "origin", "spacing", "count", "velocity"},
+                  "{model, type, origin, spacing, count}");
   DOStatus b;
   b.loc = e.loc;
   b.model = modelRef(c, m.require("model", "the name of a model"));
@@ -111,7 +112,8 @@ void readLattice(Context& c, const Entry& e) {
 }
 
 void readRandomFill(Context& c, const Entry& e) {
-  const MapView m(e, {"models", "model", "count", "box", "seed", "min_gap"});
+  const MapView m(e, {"models", "model", "count", "box", "seed", "min_gap"},
+                  "{model, count, box: {lo, hi}} or {models: [{model, count}, ...], box: ...}");
   struct Part {
     std::uint32_t model;
     long long count;
@@ -184,7 +186,7 @@ std::vector<std::string> readColumns(const Entry& e) {
 }
 
 void readFile(Context& c, const Entry& e) {
-  const MapView m(e, {"path", "model", "columns"});
+  const MapView m(e, {"path", "model", "columns"}, "{path, model, columns}");
   const Entry& pathEntry = m.require("path", "the body file, relative to the scenario's folder");
   namespace fs = std::filesystem;
   const fs::path given = text(pathEntry, "a file path");

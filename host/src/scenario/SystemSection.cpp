@@ -9,7 +9,7 @@ namespace vedo::host::scenario {
 namespace {
 
 FieldSpec readField(const Entry& item) {
-  const MapView m(item, {"type", "g", "a"});
+  const MapView m(item, {"type", "g", "a"}, "a field {type: gravity, g: [x, y, z]}");
   FieldSpec f;
   f.loc = item.loc;
   const Entry& type = m.require("type", "gravity or acceleration");
@@ -25,13 +25,14 @@ FieldSpec readField(const Entry& item) {
          "unknown field type '" + f.type + "'; " + suggest(f.type, {"gravity", "acceleration"}));
   }
   if (const Entry* wrong = m.find(other))
-    fail(wrong->keyLoc, "a " + f.type + " field takes '" + key + "', not '" + other + "'");
+    fail(wrong->keyLoc,
+         item.path + ": a " + f.type + " field takes '" + key + "', not '" + other + "'");
   f.acceleration = vector3(m.require(key, "the acceleration vector in m/s^2"));
   return f;
 }
 
 void readOutput(SystemParameter& s, const Entry& e) {
-  const MapView m(e, {"file", "every"});
+  const MapView m(e, {"file", "every"}, "{file: name.h5, every: seconds}");
   s.outputLoc = e.loc;
   if (const Entry* f = m.find("file")) s.outputFile = text(*f, "a file name");
   if (const Entry* ev = m.find("every")) s.outputEvery = positive(*ev, "simulated seconds");
@@ -52,7 +53,7 @@ void readMediator(Context& c, const Entry& e) {
 }
 
 void readPeriodic(SystemParameter& s, const Entry& e) {
-  const MapView m(e, {"axes", "lo", "hi"});
+  const MapView m(e, {"axes", "lo", "hi"}, "{axes: [x, y], lo: [x, y, z], hi: [x, y, z]}");
   s.periodicLoc = e.loc;
   const Entry& axes = m.require("axes", "a list of periodic axes among x, y, z");
   for (const Entry& a : listItems(axes, "axis names (x, y, z)")) {
@@ -74,8 +75,10 @@ void readPeriodic(SystemParameter& s, const Entry& e) {
 } // namespace
 
 void readSystem(Context& c, const Entry& e) {
-  const MapView m(e, {"dt", "end_time", "output", "fields", "mediator", "skin", "seed",
-                      "max_overlap_ratio", "sort_every", "periodic"});
+  const MapView m(e,
+                  {"dt", "end_time", "output", "fields", "mediator", "skin", "seed",
+                   "max_overlap_ratio", "sort_every", "periodic"},
+                  "a map {dt: ..., end_time: ..., ...}");
   SystemParameter& s = c.world.system;
   s.loc = e.keyLoc;
   const Entry& dt = m.require("dt", "time step in s, > 0");

@@ -9,7 +9,8 @@ namespace vedo::host::scenario {
 
 SourceLoc locOf(const std::string& file, const YAML::Mark& mark) {
   if (mark.is_null()) return SourceLoc{file, 0, 0};
-  return SourceLoc{file, mark.line + 1, mark.column + 1};
+  // yaml-cpp gives column -1 for some nodes (a block list at the root).
+  return SourceLoc{file, std::max(mark.line, 0) + 1, std::max(mark.column, 0) + 1};
 }
 
 YAML::Node parseYaml(const std::string& text, const std::string& file) {
@@ -24,8 +25,7 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
 
 Entry rootEntry(const YAML::Node& root, const std::string& file) {
   SourceLoc start{file, 1, 1};
-  SourceLoc at = root.IsNull() ? start : locOf(file, root.Mark());
-  return Entry{"", "", root, at, start};
+  return Entry{"", "", root, start, start};
 }
 
 void fail(const SourceLoc& at, const std::string& msg) {
@@ -38,9 +38,9 @@ std::string describe(const YAML::Node& n) {
     // yaml-cpp tags quoted scalars "!": say so, since '1' and 1 look alike.
     return n.Tag() == "!" ? "the quoted text \"" + n.Scalar() + "\"" : "'" + n.Scalar() + "'";
   case YAML::NodeType::Sequence:
-    return "a list of " + std::to_string(n.size());
+    return n.size() ? "a list of " + std::to_string(n.size()) : "an empty list";
   case YAML::NodeType::Map:
-    return "a map";
+    return n.size() ? "a map" : "an empty map";
   default:
     return "nothing";
   }
@@ -67,8 +67,9 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
-MapView::MapView(const Entry& map, std::vector<std::string> allowed) : self_(map) {
-  if (!map.node.IsMap()) expected(map, "a map");
+MapView::MapView(const Entry& map, std::vector<std::string> allowed, const std::string& what)
+    : self_(map) {
+  if (!map.node.IsMap()) expected(map, what);
   const std::string& file = map.loc.file;
   for (auto it = map.node.begin(); it != map.node.end(); ++it) {
     const YAML::Node& key = it->first;

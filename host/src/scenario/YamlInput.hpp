@@ -42,7 +42,8 @@ std::string join(const std::vector<std::string>& names);
 // key is allowed, with the closest allowed names for an unknown one.
 class MapView {
 public:
-  MapView(const Entry& map, std::vector<std::string> allowed);
+  // `what` describes the expected map for the message if it is not one.
+  MapView(const Entry& map, std::vector<std::string> allowed, const std::string& what = "a map");
   const Entry* find(const std::string& key) const;
   // `what` describes the value for the message ("time step in s, > 0").
   const Entry& require(const std::string& key, const std::string& what) const;
