@@ -148,13 +148,12 @@ TEST_CASE("sphere-cylinder inside a tube matches the nearest sampled wall point"
     // Far from the boundary of the cut the sampling is decisive.
     if (signedNearest - r > maxGap + spacing) continue;
     INFO("pose " << k << " local centre " << lc.transpose() << " R " << R << " L " << L);
-    REQUIRE(next < count);
-    const Contact& c = t.storage[next];
-    if (c.pair != k) {
+    if (next == count || t.storage[next].pair != k) {
       // Only a pair within sampling error of the cut-off may be left out.
       CHECK(signedNearest - r > maxGap - spacing);
       continue;
     }
+    const Contact& c = t.storage[next];
     ++next;
     CHECK(c.i == i);
     CHECK(c.j == j);
