@@ -56,6 +56,19 @@ public:
   std::vector<std::string> rowNames() const override { return {"radius", "extra"}; }
 };
 
+// Leaves the bodies where they are: the tests set the state of each frame.
+class Frozen : public vedo::MotionLaw {
+public:
+  Scalar kickDrift(const vedo::MotionContext&, vedo::BodyStore&, const Index*,
+                   std::size_t) const override {
+    return 0;
+  }
+  Scalar kick(const vedo::MotionContext&, vedo::BodyStore&, const Index*,
+              std::size_t) const override {
+    return 0;
+  }
+};
+
 // The state every body should have in frame f, by id: written in whatever
 // order the bodies are held, read back in id order.
 Vec3 posOf(BodyId id, int f) {
@@ -96,6 +109,9 @@ void fill(vedo::Simulation& sim, const std::vector<BodyId>& ids) {
     sim.shapes.back().type = std::make_unique<TestSphere>();
     sim.shapes.back().table.stride = 2;
   }
+  sim.motions.emplace_back();
+  sim.motions.back().law = "frozen";
+  sim.motions.back().motion = std::make_unique<Frozen>();
   sim.modelNames = {"grains", "big"};
   sim.groupNames = {"g0", "g1", "g2"};
   for (std::size_t k = 0; k < n; ++k) {
@@ -119,6 +135,21 @@ void fill(vedo::Simulation& sim, const std::vector<BodyId>& ids) {
   sim.world.text = "system:\n  dt: 1e-5\n# scenario text with \"quotes\" & <angles>\n";
   sim.world.file = "scenarios/test.yaml";
   setFrame(sim, 0);
+}
+
+// Gives the run a time step and a field, so that time, step and potential
+// energy are not all zero in the file.
+void configure(vedo::Simulation& sim) {
+  sim.configure(1e-3, 100, 1, Vec3(0, 0, -9.81), 1, 0.01, 0.5, 0, {false, false, false},
+                Vec3::Zero(), Vec3::Zero());
+  // No interaction groups: no shape pair interacts.
+  sim.setInteractionLookup(std::vector<int>(2 * 2 * 3 * 3, -1), 2, 3);
+  sim.initialize();
+}
+
+// One kernel step (time and step index advance); the test then sets the state.
+void advance(vedo::Simulation& sim) {
+  sim.step();
 }
 
 fs::path tempDir(const std::string& name) {
@@ -169,6 +200,7 @@ std::vector<std::uint32_t> u32s(hid_t f, const char* p) {
 hid_t vlenString() {
   hid_t t = H5Tcopy(H5T_C_S1);
   H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8); // HDF5 does not convert between ASCII and UTF-8
   return t;
 }
 
@@ -280,6 +312,7 @@ TEST_CASE("result file: layout, values and id order after re-sorting", "[output]
 
   vedo::Simulation sim;
   fill(sim, ids);
+  configure(sim);
   std::vector<vedo::Energies> energies;
   std::vector<std::uint64_t> contacts, pairs, steps;
   std::vector<double> times;
@@ -294,6 +327,7 @@ TEST_CASE("result file: layout, values and id order after re-sorting", "[output]
         std::iota(perm.begin(), perm.end(), 0);
         std::shuffle(perm.begin(), perm.end(), std::mt19937(f));
         sim.bodies.permute(perm);
+        advance(sim);
       }
       setFrame(sim, f);
       out.write(sim);
@@ -359,6 +393,9 @@ TEST_CASE("result file: layout, values and id order after re-sorting", "[output]
 
   // /series
   REQUIRE(checkConsistentFrames(f.id, n) == 3);
+  CHECK(steps == std::vector<std::uint64_t>{0, 1, 2});
+  CHECK(times[2] == Approx(2e-3));
+  CHECK(energies[1].potential != 0);
   CHECK(u64s(f.id, "/series/step") == steps);
   CHECK(doubles(f.id, "/series/time") == times);
   CHECK(u64s(f.id, "/series/contacts") == contacts);
@@ -473,7 +510,8 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
   const std::size_t n = 20000; // frames of ~2 MB, so a kill often lands inside a write
   std::vector<BodyId> ids(n);
   std::iota(ids.begin(), ids.end(), 1);
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  int opened = 0;
+  for (int attempt = 0; attempt < 6; ++attempt) {
     const std::string path = (dir / ("kill" + std::to_string(attempt) + ".h5")).string();
     const pid_t child = ::fork();
     REQUIRE(child >= 0);
@@ -492,14 +530,17 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
       ::_exit(3);
     }
     // Let it write a few frames, then kill it without warning.
-    ::usleep(useconds_t(150000 + 70000 * attempt));
+    ::usleep(useconds_t(20000 + 90000 * attempt));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
     REQUIRE(WIFSIGNALED(status));
 
+    // Killed before the writer was made: no file under the result's name.
+    if (!fs::exists(path)) continue;
     H5 f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
     REQUIRE(f.id >= 0);
+    ++opened;
     const hsize_t t = checkConsistentFrames(f.id, n);
     INFO("attempt " << attempt << ": " << t << " frames survived");
     // Check the first and the last surviving frames in full.
@@ -516,6 +557,8 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
     const std::string text = slurp(dir / ("kill" + std::to_string(attempt) + ".xmf"));
     CHECK(count(text, "GridType=\"Uniform\"") <= t);
   }
+  CHECK(opened >= 3);
+  CHECK_FALSE(fs::exists(dir / "kill5.h5.partial"));
   fs::remove_all(dir);
 }
 
@@ -529,9 +572,11 @@ TEST_CASE("result file: ParaView reads the sidecar (skipped without pvpython)", 
   std::vector<BodyId> ids{5, 3, 1, 2, 4};
   vedo::Simulation sim;
   fill(sim, ids);
+  configure(sim);
   {
     ResultWriter out(path, sim, "");
     for (int f = 0; f < 3; ++f) {
+      if (f > 0) advance(sim);
       setFrame(sim, f);
       out.write(sim);
     }

@@ -20,6 +20,9 @@
 #include "vedo/Simulation.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <exception>
 #include <iostream>
@@ -101,11 +104,22 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
   denseIds_ = true;
   for (std::size_t r = 0; r < ids_.size(); ++r) denseIds_ = denseIds_ && ids_[r] == r + 1;
 
-  file_ = h5::File::create(path_);
+  // Built under a temporary name and renamed once flushed: a run killed
+  // before that leaves no half-made file under the result's name.
+  const std::string partial = path_ + ".partial";
+  file_ = h5::File::create(partial);
   writeMeta(sim, pluginsDescription);
   writeStatic(sim);
   createSeries();
-  // A file that is valid (and viewable) before the first frame.
+  file_.flush();
+  if (std::rename(partial.c_str(), path_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    file_.close();
+    std::remove(partial.c_str());
+    throw std::runtime_error("result output: cannot rename " + partial + " to " + path_ + ": " +
+                             why);
+  }
+  // A sidecar (with no frames) from the start, so the pair is always complete.
   flush();
 }
 
