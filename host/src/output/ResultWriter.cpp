@@ -108,10 +108,17 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
   // before that leaves no half-made file under the result's name.
   const std::string partial = path_ + ".partial";
   file_ = h5::File::create(partial);
-  writeMeta(sim, pluginsDescription);
-  writeStatic(sim);
-  createSeries();
-  file_.flush();
+  try {
+    writeMeta(sim, pluginsDescription);
+    writeStatic(sim);
+    createSeries();
+    file_.flush();
+  } catch (...) {
+    releaseDatasets();
+    file_ = {};
+    std::remove(partial.c_str());
+    throw;
+  }
   if (std::rename(partial.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     file_.close();
@@ -338,6 +345,12 @@ void ResultWriter::flush() {
   }
 }
 
+// Before the file: closing it (H5F_CLOSE_STRONG) would invalidate their ids.
+void ResultWriter::releaseDatasets() {
+  series_.clear();
+  for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) *d = {};
+}
+
 void ResultWriter::close() {
   if (closed_) return;
   std::exception_ptr error;
@@ -347,11 +360,7 @@ void ResultWriter::close() {
     error = std::current_exception();
   }
   closed_ = true;
-  series_.clear();
-  position_ = {};
-  velocity_ = {};
-  angularVelocity_ = {};
-  orientation_ = {};
+  releaseDatasets();
   try {
     file_.close();
   } catch (...) {

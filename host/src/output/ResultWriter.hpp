@@ -51,6 +51,7 @@ private:
   // rowIndex_[r] = body index holding the r-th smallest id, now.
   void mapRows(const vedo::Simulation& sim);
   void rollback(std::uint64_t frames) noexcept;
+  void releaseDatasets();
 
   std::string path_, xmfPath_, h5Name_;
   ResultOptions options_;
