@@ -161,7 +161,10 @@ void Simulation::refreshNeighbours(bool force) {
 void Simulation::computeImpacts() {
   const auto t0 = Clock::now();
   const std::size_t n = bodies.size();
-  const int nt = int(scratch_.size());
+  std::size_t totalPairs = 0;
+  for (const auto& g : groups) totalPairs += g.pairs.size();
+  // Below a few chunks of work a parallel region costs more than it saves.
+  const int nt = totalPairs > 8 * kChunk ? int(scratch_.size()) : 1;
   for (auto& s : scratch_) {
     s->totals.assign(groups.size(), SolveTotals{});
     s->records.assign(groups.size(), 0);
@@ -169,9 +172,10 @@ void Simulation::computeImpacts() {
     s->worstI = s->worstJ = kNoIndex;
     s->error = nullptr;
   }
-#pragma omp parallel num_threads(nt)
-  {
-    const int tid = omp_get_thread_num();
+  // The same work runs inside a parallel region or, for small systems,
+  // directly: entering a region costs microseconds per step.
+  auto work = [&]() {
+    const int tid = nt > 1 ? omp_get_thread_num() : 0;
     ThreadScratch& S = *scratch_[std::size_t(tid)];
     Vec3* F = bodies.f.data();
     Vec3* T = bodies.t.data();
@@ -269,6 +273,12 @@ void Simulation::computeImpacts() {
         }
       }
     }
+    };
+  if (nt > 1) {
+#pragma omp parallel num_threads(nt)
+    work();
+  } else {
+    work();
   }
   worstOverlap_ = 0;
   worstI_ = worstJ_ = kNoIndex;
@@ -276,7 +286,8 @@ void Simulation::computeImpacts() {
     g.totals = SolveTotals{};
     g.contactsNow = 0;
   }
-  for (auto& s : scratch_) {
+  for (int k = 0; k < nt; ++k) {
+    auto& s = scratch_[std::size_t(k)];
     if (s->error) std::rethrow_exception(s->error);
     for (std::size_t g = 0; g < groups.size(); ++g) {
       groups[g].totals.add(s->totals[g]);
@@ -302,6 +313,10 @@ void Simulation::moveBodies(bool firstHalf) {
     const int nt = n > 4096 ? int(scratch_.size()) : 1;
     Scalar sum = 0;
     std::exception_ptr err;
+    if (nt == 1) {
+      sum = firstHalf ? m.motion->kickDrift(mc, bodies, m.bodies.data(), n)
+                      : m.motion->kick(mc, bodies, m.bodies.data(), n);
+    } else
 #pragma omp parallel num_threads(nt) reduction(+ : sum)
     {
       const int tid = omp_get_thread_num(), cnt = omp_get_num_threads();
