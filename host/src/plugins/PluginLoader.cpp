@@ -6,6 +6,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -22,26 +23,36 @@ std::vector<std::shared_ptr<boost::dll::shared_library>>& keepAlive() {
   return libs;
 }
 
-template <class L> void moveAll(L& to, L& from, const std::string& plugin, const char* what) {
+template <class L>
+void checkFree(const L& to, const L& from, const std::string& plugin, const char* what) {
   for (auto& kv : from.all()) {
     if (const auto* taken = to.find(kv.first))
       throw PluginError(std::string(what) + " '" + kv.first + "' registered by plugin '" + plugin +
                         "' is already registered by plugin '" + taken->plugin + "'");
   }
+}
+template <class L> void moveAll(L& to, L& from) {
   for (auto& kv : from.all()) to.add(kv.second);
 }
 } // namespace
 
 void mergeRegistry(Registry& to, Registry& from, const std::string& plugin) {
+  // Every family is checked before any is merged: a refused plugin is
+  // unloaded, so a factory of it left in `to` would point into unmapped code.
   for (auto& kv : from.detectorForPair)
     if (auto it = to.detectorForPair.find(kv.first); it != to.detectorForPair.end())
       throw PluginError("plugin '" + plugin + "' registers a detector for shape pair '" + kv.first +
                         "', which already has detector '" + it->second + "'");
-  moveAll(to.shapes, from.shapes, plugin, "shape");
-  moveAll(to.motions, from.motions, plugin, "behavior");
-  moveAll(to.detectors, from.detectors, plugin, "detector");
-  moveAll(to.solvers, from.solvers, plugin, "solver");
-  moveAll(to.mediators, from.mediators, plugin, "mediator");
+  checkFree(to.shapes, from.shapes, plugin, "shape");
+  checkFree(to.motions, from.motions, plugin, "behavior");
+  checkFree(to.detectors, from.detectors, plugin, "detector");
+  checkFree(to.solvers, from.solvers, plugin, "solver");
+  checkFree(to.mediators, from.mediators, plugin, "mediator");
+  moveAll(to.shapes, from.shapes);
+  moveAll(to.motions, from.motions);
+  moveAll(to.detectors, from.detectors);
+  moveAll(to.solvers, from.solvers);
+  moveAll(to.mediators, from.mediators);
   for (auto& kv : from.detectorForPair) to.detectorForPair[kv.first] = kv.second;
 }
 
@@ -66,7 +77,14 @@ std::vector<std::string> PluginLoader::searchDirs() const {
   } catch (const std::exception&) {
   }
   d.push_back(VEDO_BUILD_PLUGIN_DIR);
-  return d;
+  // In the build tree all three defaults are one folder; listing it once keeps
+  // "not found" messages from suggesting every plugin three times.
+  std::vector<std::string> unique;
+  for (const auto& dir : d) {
+    const std::string n = fs::path(dir).lexically_normal().string();
+    if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
+  }
+  return unique;
 }
 
 const LoadedPlugin& PluginLoader::load(const std::string& nameOrPath, const SourceLoc& where,
