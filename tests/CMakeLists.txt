@@ -17,3 +17,19 @@ endfunction()
 vedo_test_exe(unit)
 vedo_test_exe(host)
 vedo_test_exe(scenario)
+
+# Fault plugins, the command line and the installed SDK (tests/faults,
+# tests/cli, tests/out-of-tree).
+add_subdirectory(faults)
+add_subdirectory(cli)
+# tests/out-of-tree is a standalone project built against the installed SDK,
+# not part of this build; run.sh installs, builds it and runs it.
+add_test(NAME out-of-tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(out-of-tree PROPERTIES TIMEOUT 900)
+
+# The same code under AddressSanitizer and UndefinedBehaviorSanitizer.
+if(NOT VEDO_SANITIZE)
+  add_test(NAME sanitizers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize.sh ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR})
+  set_tests_properties(sanitizers PROPERTIES TIMEOUT 1500)
+endif()
