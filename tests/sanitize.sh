@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The sanitizer build of the test suite: the kernel, the plugins, the host and
+# their unit tests built with -fsanitize=address,undefined in a sub-build, then
+# run, plus one short scenario through vedo-sim. Any report fails the test.
+set -euo pipefail
+src=$1
+bin=$2/asan
+cmake -S "$src" -B "$bin" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVEDO_SANITIZE=ON >/dev/null
+targets="vedo-sim test-unit test-plugin-spheres test-plugin-walls test-plugin-contact-laws test-scenario"
+cmake --build "$bin" -j2 --target $targets >/dev/null
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export OMP_NUM_THREADS=2
+for t in test-unit test-plugin-spheres test-plugin-walls test-plugin-contact-laws; do
+  "$bin/bin/$t" >/dev/null
+  echo "sanitized $t: ok"
+done
+"$bin/bin/test-scenario" "Hertz head-on impact of two equal elastic spheres" >/dev/null
+echo "sanitized test-scenario (Hertz impact): ok"
+out=$(mktemp -d)
+"$bin/bin/vedo-sim" run --quiet --output "$out/q.h5" "$src/scenarios/quickstart.yaml" >/dev/null
+echo "sanitized vedo-sim run quickstart: ok"
+rm -rf "$out"
