@@ -42,6 +42,11 @@ function(vedo_add_plugin name)
     endif()
   endif()
   if(DEFINED VEDO_PLUGIN_INSTALL_DIR)
+    # Installed plugins find the installed libvedo-sdk by themselves (ldd,
+    # loaders other than vedo-sim), not only because vedo-sim loaded it first.
+    file(RELATIVE_PATH _to_lib ${CMAKE_INSTALL_PREFIX}/${VEDO_PLUGIN_INSTALL_DIR}
+      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_lib}")
     install(TARGETS ${name} LIBRARY DESTINATION ${VEDO_PLUGIN_INSTALL_DIR})
   endif()
 endfunction()
