@@ -61,10 +61,12 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// Runs argv in cwd. With interruptAfter > 0, sends SIGINT after that many
-// seconds (as Ctrl-C would) and then waits for the child to finish.
+// Runs argv in cwd. With interruptAfter > 0, sends SIGINT (as Ctrl-C would)
+// that many seconds after `startedWhen` exists (at once if empty; at most 60 s
+// of waiting, so that a loaded machine does not signal before the child has
+// set up), then waits for the child to finish.
 inline ProcResult runProcess(const std::vector<std::string>& argv, const std::string& cwd,
-                             double interruptAfter = 0) {
+                             double interruptAfter = 0, const std::string& startedWhen = "") {
   const std::string outFile = cwd + "/.stdout", errFile = cwd + "/.stderr";
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
@@ -83,6 +85,8 @@ inline ProcResult runProcess(const std::vector<std::string>& argv, const std::st
     _exit(127);
   }
   if (interruptAfter > 0) {
+    for (int k = 0; k < 1200 && !startedWhen.empty() && !std::filesystem::exists(startedWhen); ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std::this_thread::sleep_for(std::chrono::duration<double>(interruptAfter));
     kill(pid, SIGINT);
   }
@@ -98,10 +102,10 @@ inline ProcResult runProcess(const std::vector<std::string>& argv, const std::st
 }
 
 inline ProcResult vedoSim(const std::vector<std::string>& args, const std::string& cwd,
-                          double interruptAfter = 0) {
+                          double interruptAfter = 0, const std::string& startedWhen = "") {
   std::vector<std::string> argv{VEDO_SIM};
   argv.insert(argv.end(), args.begin(), args.end());
-  return runProcess(argv, cwd, interruptAfter);
+  return runProcess(argv, cwd, interruptAfter, startedWhen);
 }
 
 // Frames in a result file (extent of /frames/position along time), or -1 if

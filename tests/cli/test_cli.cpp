@@ -271,7 +271,10 @@ interactions:
     solver: hertz-mindlin
     params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
 )");
-  const auto r = vedoSim({"run", "--progress", "never", f}, dir.path().string(), 1.5);
+  // The result file appears once the run has started (signal handler set):
+  // Ctrl-C one second later.
+  const auto r =
+      vedoSim({"run", "--progress", "never", f}, dir.path().string(), 1.0, dir.file("long.h5"));
   INFO(r.all());
   CHECK(r.signal == 0);
   CHECK(r.code == 130);
