@@ -37,8 +37,10 @@ int indexIn(const std::vector<std::string>& v, const std::string& s) {
 
 // Pairs of bodies (from two groups) whose gap is at most `tol`: the initial
 // neighbours that become bonds. Binned, so it is O(N).
-std::vector<std::pair<BodyId, BodyId>> initialNeighbours(const BodyStore& b, std::uint32_t ga,
-                                                         std::uint32_t gb, Scalar tol) {
+std::vector<std::pair<BodyId, BodyId>> initialNeighbours(const BodyStore& b,
+                                                         const std::vector<ShapeKind>& shapes,
+                                                         std::uint32_t ga, std::uint32_t gb,
+                                                         Scalar tol) {
   std::vector<Index> members;
   Scalar rmax = 0;
   for (std::size_t k = 0; k < b.size(); ++k)
@@ -68,7 +70,14 @@ std::vector<std::pair<BodyId, BodyId>> initialNeighbours(const BodyStore& b, std
             const bool cross = (b.group[i] == ga && b.group[j] == gb) ||
                                (b.group[i] == gb && b.group[j] == ga);
             if (!cross) continue;
-            const Scalar gap = (b.x[i] - b.x[j]).norm() - b.radius[i] - b.radius[j];
+            // Gap to the wider body's own surface: a cylinder's or a plate's
+            // bounding radius is not its surface (it would bond every sphere
+            // inside the bounding sphere). For two spheres this is |xi - xj| - ri - rj.
+            const Index big = b.radius[i] >= b.radius[j] ? i : j, small = big == i ? j : i;
+            const ShapeKind& sk = shapes[b.shape[big]];
+            const Scalar gap =
+                sk.type->surfaceDistance(b, big, sk.table.row(b.shapeRow[big]), b.x[small]) -
+                b.radius[small];
             const Scalar slack = 1e-9 * (b.radius[i] + b.radius[j]);
             if (gap <= tol + slack) out.insert({b.id[i], b.id[j]});
           }
@@ -256,8 +265,8 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
         }
         if (makeBodies && g.bonded) {
           if (im.bonds.kind == BondRule::Kind::InitialNeighbours) {
-            auto all = initialNeighbours(sim.bodies, std::uint32_t(ga), std::uint32_t(gb),
-                                         im.bonds.tolerance);
+            auto all = initialNeighbours(sim.bodies, sim.shapes, std::uint32_t(ga),
+                                         std::uint32_t(gb), im.bonds.tolerance);
             std::unordered_map<BodyId, Index> idx;
             for (std::size_t i = 0; i < sim.bodies.size(); ++i) idx[sim.bodies.id[i]] = Index(i);
             for (auto& [p, q] : all) {

@@ -223,55 +223,51 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
                                        {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
                                        {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
     const Vec3 L = s_.hi - s_.lo;
-    for (std::int64_t cz = 0; cz < dims[2]; ++cz)
-      for (std::int64_t cy = 0; cy < dims[1]; ++cy)
-        for (std::int64_t cx = 0; cx < dims[0]; ++cx) {
-          const std::size_t c = std::size_t((cz * dims[1] + cy) * dims[0] + cx);
-          const std::size_t a0 = cellStart_[c], a1 = cellStart_[c + 1];
-          if (a0 == a1) continue;
-          for (std::size_t a = a0; a < a1; ++a) {
-            const Index i = cellBodies_[a];
-            for (std::size_t e = a + 1; e < a1; ++e) {
-              const Index j = cellBodies_[e];
-              const Scalar gmax = gapOf(i, j);
-              if (gmax < 0) continue;
-              const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
-              if ((b.x[i] - b.x[j]).squaredNorm() < reach * reach) emit(i, j, 0);
-            }
+    // Walk the bodies in memory order (Morton order after a re-sort), so that
+    // the pair list is ordered by i and the detector's accesses stay local.
+    for (std::size_t si = 0; si < small_.size(); ++si) {
+      const Index i = small_[si];
+      const std::size_t c = cellOf_[si];
+      const std::int64_t cx = std::int64_t(c % std::size_t(dims[0]));
+      const std::int64_t cy = std::int64_t((c / std::size_t(dims[0])) % std::size_t(dims[1]));
+      const std::int64_t cz = std::int64_t(c / std::size_t(dims[0] * dims[1]));
+      // Same cell: bodies after i (cells list their bodies in index order).
+      for (std::size_t e = cellStart_[c]; e < cellStart_[c + 1]; ++e) {
+        const Index j = cellBodies_[e];
+        if (j <= i) continue;
+        const Scalar gmax = gapOf(i, j);
+        if (gmax < 0) continue;
+        const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
+        if ((b.x[i] - b.x[j]).squaredNorm() < reach * reach) emit(i, j, 0);
+      }
+      for (const auto& st : stencil) {
+        std::int64_t nc[3] = {cx + st[0], cy + st[1], cz + st[2]};
+        int shift[3] = {0, 0, 0};
+        bool inside = true;
+        for (int d = 0; d < 3; ++d) {
+          if (nc[d] >= 0 && nc[d] < dims[d]) continue;
+          if (!s_.periodic[d]) {
+            inside = false;
+            break;
           }
-          for (const auto& st : stencil) {
-            std::int64_t nc[3] = {cx + st[0], cy + st[1], cz + st[2]};
-            int shift[3] = {0, 0, 0};
-            bool inside = true;
-            for (int d = 0; d < 3; ++d) {
-              if (nc[d] >= 0 && nc[d] < dims[d]) continue;
-              if (!s_.periodic[d]) {
-                inside = false;
-                break;
-              }
-              // The neighbour cell lies across the periodic boundary: j's
-              // image is shifted by one cell length.
-              shift[d] = nc[d] < 0 ? -1 : 1;
-              nc[d] = (nc[d] + dims[d]) % dims[d];
-            }
-            if (!inside) continue;
-            const std::size_t c2 = std::size_t((nc[2] * dims[1] + nc[1]) * dims[0] + nc[0]);
-            if (c2 == c && !shift[0] && !shift[1] && !shift[2]) continue;
-            const std::uint32_t image =
-                imageIndex(shift[0], shift[1], shift[2]);
-            const Vec3 sv(shift[0] * L.x(), shift[1] * L.y(), shift[2] * L.z());
-            for (std::size_t a = a0; a < a1; ++a) {
-              const Index i = cellBodies_[a];
-              for (std::size_t e = cellStart_[c2]; e < cellStart_[c2 + 1]; ++e) {
-                const Index j = cellBodies_[e];
-                const Scalar gmax = gapOf(i, j);
-                if (gmax < 0) continue;
-                const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
-                if ((b.x[i] - (b.x[j] + sv)).squaredNorm() < reach * reach) emit(i, j, image);
-              }
-            }
-          }
+          // The neighbour cell lies across the periodic boundary: j's image
+          // is shifted by one cell length.
+          shift[d] = nc[d] < 0 ? -1 : 1;
+          nc[d] = (nc[d] + dims[d]) % dims[d];
         }
+        if (!inside) continue;
+        const std::size_t c2 = std::size_t((nc[2] * dims[1] + nc[1]) * dims[0] + nc[0]);
+        const std::uint32_t image = imageIndex(shift[0], shift[1], shift[2]);
+        const Vec3 xi = b.x[i] - Vec3(shift[0] * L.x(), shift[1] * L.y(), shift[2] * L.z());
+        for (std::size_t e = cellStart_[c2]; e < cellStart_[c2 + 1]; ++e) {
+          const Index j = cellBodies_[e];
+          const Scalar gmax = gapOf(i, j);
+          if (gmax < 0) continue;
+          const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
+          if ((xi - b.x[j]).squaredNorm() < reach * reach) emit(i, j, image);
+        }
+      }
+    }
   }
 
   // Large bodies against small ones by surface distance, and among themselves.

@@ -7,33 +7,6 @@
 
 namespace vedo {
 
-Quat integrateRotation(const Quat& q, const Vec3& w, Scalar dt) {
-  const Scalar th2 = w.squaredNorm() * dt * dt;
-  if (th2 == 0) return q;
-  Quat dq;
-  if (th2 < 1e-6) {
-    // exp of the rotation vector by its series: no trigonometry on the hot path.
-    const Scalar c = 1 - th2 / 8, s = 0.5 - th2 / 48;
-    dq = Quat(c, s * w.x() * dt, s * w.y() * dt, s * w.z() * dt);
-  } else {
-    const Scalar th = std::sqrt(th2);
-    dq = Quat(Eigen::AngleAxis<Scalar>(th, w * dt / th));
-  }
-  Quat out = dq * q;
-  out.normalize();
-  return out;
-}
-
-Vec3 angularAcceleration(const Quat& q, const Vec3& w, const Vec3& torque, const Vec3& inertia,
-                         const Vec3& invInertia) {
-  if (inertia.x() == inertia.y() && inertia.y() == inertia.z()) return invInertia.cwiseProduct(torque);
-  // Euler's equations in the body frame, where the inertia is diagonal.
-  const Vec3 wb = q.conjugate() * w;
-  const Vec3 tb = q.conjugate() * torque;
-  const Vec3 ab = invInertia.cwiseProduct(tb - wb.cross(inertia.cwiseProduct(wb)));
-  return q * ab;
-}
-
 namespace {
 
 class Mobile final : public MotionLaw {
@@ -60,6 +33,29 @@ public:
       const Index i = ids[k];
       b.v[i] += (b.f[i] * b.invMass[i] + g) * h;
       b.w[i] += angularAcceleration(b.q[i], b.w[i], b.t[i], b.inertia[i], b.invInertia[i]) * h;
+    }
+    return 0;
+  }
+  // One pass instead of two: the same two half kicks (in the same order, so
+  // bit-identical), then the drift. Halves the memory traffic of motion.
+  Scalar kickKickDrift(const MotionContext& prev, const MotionContext& c, BodyStore& b,
+                       const Index* ids, std::size_t n) const override {
+    const Scalar h0 = 0.5 * prev.dt, h = 0.5 * c.dt;
+    const Vec3 g0 = prev.fieldAcceleration, g = c.fieldAcceleration;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Index i = ids[k];
+      const Vec3 a = b.f[i] * b.invMass[i];
+      Vec3 v = b.v[i] + (a + g0) * h0;
+      v += (a + g) * h;
+      const Vec3 alpha =
+          angularAcceleration(b.q[i], b.w[i], b.t[i], b.inertia[i], b.invInertia[i]);
+      Vec3 w = b.w[i] + alpha * h0;
+      // Euler's equations depend on w, so the second half uses the new w.
+      w += angularAcceleration(b.q[i], w, b.t[i], b.inertia[i], b.invInertia[i]) * h;
+      b.v[i] = v;
+      b.w[i] = w;
+      b.x[i] += v * c.dt;
+      b.q[i] = integrateRotation(b.q[i], w, c.dt);
     }
     return 0;
   }

@@ -2,15 +2,21 @@
 #include "vedo/Simulation.hpp"
 #include "vedo/ExplicitMediator.hpp"
 
+#include <algorithm>
+
 namespace vedo {
 
 void ExplicitMediator::run(Simulation& sim, RunObserver& obs) {
   if (sim.stepIndex() == 0) obs.sample(sim);
+  // Steps run in batches up to the next output (at most 64 at a time, so that
+  // progress and Ctrl-C stay responsive); inside a batch the motion passes
+  // are fused.
   while (sim.stepIndex() < sim.totalSteps()) {
     if (obs.stopRequested()) break;
-    sim.step();
-    if (sim.stepIndex() % sim.outputInterval() == 0 || sim.stepIndex() == sim.totalSteps())
-      obs.sample(sim);
+    const std::uint64_t s = sim.stepIndex(), every = sim.outputInterval();
+    const std::uint64_t nextOut = std::min(sim.totalSteps(), (s / every + 1) * every);
+    sim.advance(std::min<std::uint64_t>(64, nextOut - s));
+    if (sim.stepIndex() % every == 0 || sim.stepIndex() == sim.totalSteps()) obs.sample(sim);
     obs.progress(sim);
   }
 }

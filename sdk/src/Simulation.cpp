@@ -303,9 +303,19 @@ void Simulation::computeImpacts() {
   timers_.detectSolve += since(t0);
 }
 
-void Simulation::moveBodies(bool firstHalf) {
+void Simulation::moveBodies(Half half) {
   const auto t0 = Clock::now();
   const MotionContext mc = motionContext();
+  MotionContext prev = mc;
+  prev.step = step_ ? step_ - 1 : 0;
+  prev.t = t_ - dt_;
+  auto call = [&](const MotionLaw& law, const Index* ids, std::size_t cnt) {
+    switch (half) {
+    case Half::First: return law.kickDrift(mc, bodies, ids, cnt);
+    case Half::Second: return law.kick(prev, bodies, ids, cnt);
+    default: return law.kickKickDrift(prev, mc, bodies, ids, cnt);
+    }
+  };
   Scalar exchanged = 0;
   for (auto& m : motions) {
     const std::size_t n = m.bodies.size();
@@ -314,8 +324,7 @@ void Simulation::moveBodies(bool firstHalf) {
     Scalar sum = 0;
     std::exception_ptr err;
     if (nt == 1) {
-      sum = firstHalf ? m.motion->kickDrift(mc, bodies, m.bodies.data(), n)
-                      : m.motion->kick(mc, bodies, m.bodies.data(), n);
+      sum = call(*m.motion, m.bodies.data(), n);
     } else
 #pragma omp parallel num_threads(nt) reduction(+ : sum)
     {
@@ -323,9 +332,7 @@ void Simulation::moveBodies(bool firstHalf) {
       const std::size_t lo = n * std::size_t(tid) / std::size_t(cnt);
       const std::size_t hi = n * std::size_t(tid + 1) / std::size_t(cnt);
       try {
-        if (hi > lo)
-          sum += firstHalf ? m.motion->kickDrift(mc, bodies, m.bodies.data() + lo, hi - lo)
-                           : m.motion->kick(mc, bodies, m.bodies.data() + lo, hi - lo);
+        if (hi > lo) sum += call(*m.motion, m.bodies.data() + lo, hi - lo);
       } catch (...) {
 #pragma omp critical
         err = std::current_exception();
@@ -339,17 +346,29 @@ void Simulation::moveBodies(bool firstHalf) {
 }
 
 void Simulation::step() {
-  // Fig. 10 of the paper, in velocity-Verlet form: the first half kick and
-  // drift use the impacts of the previous round, then contact status is
-  // refreshed, impacts (contacts, then fields inside the motion laws) are
-  // computed at the new positions, and the second half kick completes the move.
-  moveBodies(true);
+  round(false);
+  moveBodies(Half::Second);
+}
+
+void Simulation::advance(std::uint64_t n) {
+  for (std::uint64_t k = 0; k < n; ++k) round(k > 0);
+  if (n > 0) moveBodies(Half::Second);
+}
+
+// Fig. 10 of the paper, in velocity-Verlet form: the first half kick and
+// drift use the impacts of the previous round, then contact status is
+// refreshed and impacts (contacts, then fields inside the motion laws) are
+// computed at the new positions; the second half kick completes the move
+// (done by the caller, possibly fused with the next round's first half).
+void Simulation::round(bool fusedStart) {
+  moveBodies(fusedStart ? Half::SecondThenFirst : Half::First);
   t_ = Scalar(step_ + 1) * dt_;
   ++step_;
   refreshNeighbours(false);
   computeImpacts();
-  moveBodies(false);
   if (worstOverlap_ > maxOverlapRatio_) {
+    // Complete the step so that the reported state is consistent.
+    moveBodies(Half::Second);
     std::ostringstream s;
     s << "step " << step_ << ", t = " << t_ << " s: bodies " << bodies.id[worstI_] << " and "
       << bodies.id[worstJ_] << " overlap by " << worstOverlap_

@@ -5,15 +5,43 @@
 #include "vedo/MotionLaw.hpp"
 #include "vedo/Registry.hpp"
 
+#include <cmath>
+
 namespace vedo {
 
-// Orientation after turning at world angular velocity w for dt.
-Quat integrateRotation(const Quat& q, const Vec3& w, Scalar dt);
+// Orientation after turning at world angular velocity w for dt. Inline: it
+// runs for every body every step.
+inline Quat integrateRotation(const Quat& q, const Vec3& w, Scalar dt) {
+  const Scalar th2 = w.squaredNorm() * dt * dt;
+  if (th2 == 0) return q;
+  Quat dq;
+  if (th2 < 1e-6) {
+    // exp of the rotation vector by its series, accurate to theta^4: no
+    // trigonometry on the hot path.
+    const Scalar c = 1 - th2 / 8, s = (0.5 - th2 / 48) * dt;
+    dq = Quat(c, s * w.x(), s * w.y(), s * w.z());
+  } else {
+    const Scalar th = std::sqrt(th2);
+    dq = Quat(Eigen::AngleAxis<Scalar>(th, w * dt / th));
+  }
+  Quat out = dq * q;
+  // One Newton step towards unit length instead of a square root: the
+  // product of unit quaternions is unit to round-off, this keeps it there.
+  out.coeffs() *= 0.5 * (3 - out.coeffs().squaredNorm());
+  return out;
+}
 
 // World-frame angular acceleration from Euler's equations (principal inertia
 // in the body frame); the isotropic case short-cuts to T / I.
-Vec3 angularAcceleration(const Quat& q, const Vec3& w, const Vec3& torque, const Vec3& inertia,
-                         const Vec3& invInertia);
+inline Vec3 angularAcceleration(const Quat& q, const Vec3& w, const Vec3& torque,
+                                const Vec3& inertia, const Vec3& invInertia) {
+  if (inertia.x() == inertia.y() && inertia.y() == inertia.z())
+    return invInertia.cwiseProduct(torque);
+  const Vec3 wb = q.conjugate() * w;
+  const Vec3 tb = q.conjugate() * torque;
+  const Vec3 ab = invInertia.cwiseProduct(tb - wb.cross(inertia.cwiseProduct(wb)));
+  return q * ab;
+}
 
 void registerBuiltinMotion(Registrar& r);
 

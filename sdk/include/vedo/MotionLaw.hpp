@@ -34,6 +34,15 @@ public:
   // Second half: half kick with the new impacts. Returns as kickDrift.
   virtual Scalar kick(const MotionContext& c, BodyStore& b, const Index* bodies,
                       std::size_t n) const = 0;
+  // The second half of one step followed by the first half of the next, when
+  // nobody looks at the state in between. A law may override it with a
+  // single pass over memory that performs exactly the same operations (so
+  // results are bit-identical); `c` describes the step being started.
+  virtual Scalar kickKickDrift(const MotionContext& prev, const MotionContext& c, BodyStore& b,
+                               const Index* bodies, std::size_t n) const {
+    const Scalar e = kick(prev, b, bodies, n);
+    return e + kickDrift(c, b, bodies, n);
+  }
   // Random-number or other internal state for checkpoints.
   virtual std::vector<std::uint64_t> saveState() const { return {}; }
   virtual void restoreState(const std::vector<std::uint64_t>&) {}

@@ -48,8 +48,12 @@ public:
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Fig. 10: one round.
+  // Fig. 10: one round; the state is complete (full-step velocities) after it.
   void step();
+  // n rounds at once: the second half kick of each round is fused with the
+  // first half of the next (one pass over memory instead of two, identical
+  // results). The state is complete at the end.
+  void advance(std::uint64_t n);
   // Called once after assembly: neighbour lists and impacts at t0.
   void initialize();
 
@@ -96,7 +100,9 @@ public:
   const BroadPhase& broadPhase() const { return broad_; }
 
 private:
-  void moveBodies(bool firstHalf);
+  enum class Half { First, Second, SecondThenFirst };
+  void moveBodies(Half half);
+  void round(bool fusedStart);
   void checkHealth();
   void rebuildIdMap();
 
