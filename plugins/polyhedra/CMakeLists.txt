@@ -1,0 +1,20 @@
+# Polyhedra: convex polyhedral aggregates, a sieve, their detectors and law.
+vedo_add_plugin(polyhedra ENTRY src/Plugin.cpp
+  SOURCES
+    src/ConvexMesh.cpp
+    src/Hull.cpp
+    src/MassProperties.cpp
+    src/MeshLibrary.cpp
+    src/AggregateGenerator.cpp
+    src/Polyhedron.cpp
+    src/Manifold.cpp
+    src/ConvexCollision.cpp
+    src/PolyhedronPolyhedronDetector.cpp
+    src/PolyhedronPlaneDetector.cpp
+    src/PolyhedronPlateDetector.cpp
+    src/PolyhedronSphereDetector.cpp
+    src/Sieve.cpp
+    src/PolyhedronSieveDetector.cpp
+    src/PolyhedralContact.cpp
+    src/Registration.cpp)
+vedo_plugin_tests(polyhedra)

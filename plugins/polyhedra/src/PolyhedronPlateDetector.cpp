@@ -1,0 +1,35 @@
+#include "PolyhedronPlateDetector.hpp"
+
+#include "ContactWriter.hpp"
+#include "ConvexCollision.hpp"
+#include "Polyhedron.hpp"
+
+namespace vedo::poly {
+
+void PolyhedronPlateDetector::detect(const InteractionContext& ctx, const PairRef* pairs,
+                                     Index firstPair, std::size_t n, ContactBuffer& out) const {
+  const BodyStore& b = *ctx.bodies;
+  thread_local ConvexMesh box = boxMesh(Vec3(1, 1, 1));
+  Manifold m;
+  for (std::size_t k = 0; k < n; ++k) {
+    const PairRef p = pairs[k];
+    const Vec3& xi = b.x[p.i];
+    const Vec3 xj = shifted(b.x[p.j], ctx.images, p.image);
+    const Scalar* row = ctx.shapeA->row(b.shapeRow[p.i]);
+    const Scalar* plate = ctx.shapeB->row(b.shapeRow[p.j]);
+    const Vec3 h(plate[0], plate[1], 0.5 * plate[2]);
+    const Mat3 Ri = b.q[p.i].toRotationMatrix(), Rj = b.q[p.j].toRotationMatrix();
+    // Reject on the distance to the box before building anything.
+    const Vec3 local = Rj.transpose() * (xi - xj);
+    if ((local.cwiseAbs() - h).cwiseMax(0.0).norm() - row[Polyhedron::Radius] > ctx.maxGap)
+      continue;
+    resizeBox(box, h);
+    if (!collide(Polyhedron::mesh(row), box, Ri.transpose() * Rj, Ri.transpose() * (xj - xi),
+                 ctx.maxGap, m))
+      continue;
+    manifoldToWorld(m, Ri, xi);
+    writeManifold(m, p.i, p.j, firstPair + Index(k), maxPoints(), 0, xi, xj, kFlat, out);
+  }
+}
+
+} // namespace vedo::poly

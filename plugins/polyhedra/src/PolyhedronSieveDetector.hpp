@@ -1,0 +1,20 @@
+// Polyhedron against a sieve: the wires near the polyhedron's bounding
+// sphere, each a box through ConvexCollision; up to 4 points per wire and
+// kMaxPoints per pair (the deepest), each with its wire's normal.
+#pragma once
+
+#include "vedo/ContactDetector.hpp"
+#include "vedo/Params.hpp"
+
+namespace vedo::poly {
+
+class PolyhedronSieveDetector : public ContactDetector {
+public:
+  static constexpr unsigned kMaxPoints = 8;
+  explicit PolyhedronSieveDetector(const Params&) {}
+  unsigned maxPoints() const override { return kMaxPoints; }
+  void detect(const InteractionContext& ctx, const PairRef* pairs, Index firstPair, std::size_t n,
+              ContactBuffer& out) const override;
+};
+
+} // namespace vedo::poly
