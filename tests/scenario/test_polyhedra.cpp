@@ -1,0 +1,154 @@
+// Polyhedra in whole scenarios (polyhedra plugin, polyhedral-contact law):
+// a cube settles face-down on a plane with the static overlap m g / (4 kn)
+// (four corner points of stiffness kn each) and then neither rocks nor
+// drifts; on an incline it sticks when tan(theta) < mu and otherwise slides
+// with a = g (sin theta - mu cos theta); two stacked cubes rest on each other.
+#include "Harness.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
+
+using namespace vedo;
+
+namespace {
+Assembly load(const std::string& yaml) {
+  static bool loaded = false;
+  if (!loaded) {
+    test::harness().loader().load("polyhedra", SourceLoc{"test", 0, 0});
+    loaded = true;
+  }
+  return test::harness().assemble(yaml);
+}
+
+// Lowest point of a cube of side a along n, relative to a point on the plane.
+double cubeHeight(const Simulation& s, Index b, double a, const Vec3& n, const Vec3& o) {
+  const Mat3 R = s.bodies.q[b].toRotationMatrix();
+  return n.dot(s.bodies.x[b] - o) - 0.5 * a * (R.transpose() * n).cwiseAbs().sum();
+}
+
+const double a = 0.01, rho = 2500, m = a * a * a * rho, g = 9.81, kn = 1e4;
+
+std::string cubeOnPlane(const Quat& plane, const Vec3& pos, const Quat& q, double mu, double e,
+                        double dt) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "vedo: 1\nplugins: [walls, polyhedra]\n"
+    << "system: {dt: " << dt << ", end_time: 10, fields: [{type: gravity, g: [0, 0, " << -g
+    << "]}]}\n"
+    << "models:\n  cube: {shape: polyhedron, generator: box, half_extents: [" << a / 2 << ", "
+    << a / 2 << ", " << a / 2 << "], density: " << rho << "}\n"
+    << "  floor: {shape: plane, behavior: fixed}\n"
+    << "objects:\n  - {model: cube, position: [" << pos.x() << ", " << pos.y() << ", " << pos.z()
+    << "], orientation: [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]}\n"
+    << "  - {model: floor, position: [0, 0, 0], orientation: [" << plane.w() << ", " << plane.x()
+    << ", " << plane.y() << ", " << plane.z() << "]}\n"
+    << "interactions:\n  - between: [cube, floor]\n    solver: polyhedral-contact\n"
+    << "    params: {kn: " << kn << ", restitution: " << e << ", friction: " << mu << "}\n";
+  return y.str();
+}
+} // namespace
+
+TEST_CASE("polyhedra: a tilted cube dropped on a plane settles face-down, at rest") {
+  const Quat tilt(Eigen::AngleAxisd(0.15, Vec3(1, 2, 0).normalized()));
+  Assembly as =
+      load(cubeOnPlane(Quat::Identity(), Vec3(0, 0, 0.5 * a * 1.3), tilt, 0.5, 0.3, 2e-5));
+  Simulation& s = *as.simulation;
+  const Index b = s.indexOf(1);
+  while (s.time() < 0.6) s.step();
+  const Mat3 R = s.bodies.q[b].toRotationMatrix();
+  // Face-down: some body axis along the world vertical.
+  CHECK(R.row(2).cwiseAbs().maxCoeff() > 1 - 1e-9);
+  const double overlap = -cubeHeight(s, b, a, Vec3::UnitZ(), Vec3::Zero());
+  const double expected = m * g / (4 * kn);
+  INFO("overlap " << overlap << " expected " << expected);
+  CHECK(std::abs(overlap / expected - 1) < 0.01);
+  // Then neither rocks nor drifts.
+  const Vec3 x0 = s.bodies.x[b];
+  const Quat q0 = s.bodies.q[b];
+  double wMax = 0, vMax = 0;
+  while (s.time() < 0.9) {
+    s.step();
+    wMax = std::max(wMax, s.bodies.w[b].norm());
+    vMax = std::max(vMax, s.bodies.v[b].norm());
+  }
+  INFO("w max " << wMax << " v max " << vMax);
+  CHECK((s.bodies.x[b] - x0).norm() < 1e-3 * expected);
+  CHECK(q0.angularDistance(s.bodies.q[b]) < 1e-9);
+  CHECK(wMax < 1e-6);
+  CHECK(vMax < 1e-6);
+}
+
+TEST_CASE("polyhedra: a cube on an incline sticks below the friction angle, slides above") {
+  struct Case {
+    double theta, mu;
+  };
+  for (Case c :
+       {Case{20 * M_PI / 180, 0.5}, Case{30 * M_PI / 180, 0.3}, Case{35 * M_PI / 180, 0.5}}) {
+    const Quat q(Eigen::AngleAxisd(c.theta, Vec3::UnitY()));
+    const Vec3 n = q * Vec3::UnitZ(), down = q * Vec3::UnitX(); // down-slope: z falls along it
+    REQUIRE(down.z() < 0);
+    Assembly as = load(cubeOnPlane(q, n * (0.5 * a + m * g / (4 * kn) * 0.0), q, c.mu, 0.3, 2e-5));
+    Simulation& s = *as.simulation;
+    const Index b = s.indexOf(1);
+    while (s.time() < 0.1) s.step();
+    const double s1 = s.bodies.x[b].dot(down), v1 = s.bodies.v[b].dot(down), t1 = s.time();
+    while (s.time() < 0.3) s.step();
+    const double s2 = s.bodies.x[b].dot(down), v2 = s.bodies.v[b].dot(down), t2 = s.time();
+    INFO("theta " << c.theta << " mu " << c.mu << " moved " << s2 - s1 << " v " << v2);
+    if (std::tan(c.theta) < c.mu) {
+      CHECK(std::abs(s2 - s1) < 1e-8);
+      CHECK(std::abs(v2) < 1e-6);
+    } else {
+      const double aExp = g * (std::sin(c.theta) - c.mu * std::cos(c.theta));
+      const double aSim = (v2 - v1) / (t2 - t1);
+      INFO("a " << aSim << " expected " << aExp);
+      CHECK(std::abs(aSim / aExp - 1) < 0.01);
+      // Sliding, not tumbling: it stays face-down on the slope.
+      CHECK(std::abs(cubeHeight(s, b, a, n, Vec3::Zero())) < 1e-5);
+    }
+  }
+}
+
+TEST_CASE("polyhedra: two stacked cubes rest on each other without rocking") {
+  // Centred: the face-face manifold is the 4 corners and carries m g / (4 kn);
+  // offset and turned by 5 degrees: the clipped octagon is reduced to 4
+  // off-centre points, so only rest (no rocking, no drift) is checked.
+  for (bool centred : {true, false}) {
+    std::ostringstream y;
+    y.precision(17);
+    y << "vedo: 1\nplugins: [walls, polyhedra]\n"
+      << "system: {dt: 2.0e-5, end_time: 10, fields: [{type: gravity, g: [0, 0, -9.81]}]}\n"
+      << "models:\n  cube: {shape: polyhedron, generator: box, half_extents: [0.005, 0.005, "
+         "0.005], "
+         "density: 2500}\n"
+      << "  floor: {shape: plane, behavior: fixed}\n"
+      << "objects:\n  - {model: cube, position: [0, 0, 0.0051]}\n"
+      << (centred ? "  - {model: cube, position: [0, 0, 0.0153]}\n"
+                  : "  - {model: cube, position: [0.002, 0.001, 0.0153], orientation: [0.9990482, "
+                    "0, 0, 0.0436194]}\n")
+      << "  - {model: floor, position: [0, 0, 0]}\n"
+      << "interactions:\n  - between: [cube, floor]\n    solver: polyhedral-contact\n"
+      << "    params: {kn: 1.0e4, restitution: 0.3, friction: 0.5}\n"
+      << "  - between: [cube, cube]\n    solver: polyhedral-contact\n"
+      << "    params: {kn: 1.0e4, restitution: 0.3, friction: 0.5}\n";
+    Assembly as = load(y.str());
+    Simulation& s = *as.simulation;
+    while (s.time() < 0.5) s.step();
+    const Index top = s.indexOf(2), bottom = s.indexOf(1);
+    // The top cube's face is clipped against the bottom's: a 4-point manifold
+    // whose overlap carries its weight (m g / (4 kn) with 4 points).
+    const double gapTop = s.bodies.x[top].z() - s.bodies.x[bottom].z() - a;
+    const double expected = m * g / (4 * kn);
+    INFO("centred " << centred << " top overlap " << -gapTop << " expected " << expected);
+    if (centred) CHECK(std::abs(-gapTop / expected - 1) < 0.01);
+    const Vec3 x0 = s.bodies.x[top];
+    double wMax = 0;
+    while (s.time() < 0.7) {
+      s.step();
+      wMax = std::max({wMax, s.bodies.w[top].norm(), s.bodies.w[bottom].norm()});
+    }
+    CHECK(wMax < 1e-5);
+    CHECK((s.bodies.x[top] - x0).norm() < 1e-8);
+  }
+}
