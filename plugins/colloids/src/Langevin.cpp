@@ -52,12 +52,14 @@ Scalar Langevin::kickDrift(const MotionContext& c, BodyStore& b, const Index* id
     const Vec3 v2 = (ga / sb) * u + beta / (2 * m);
     b.x[i] += dx;
     b.v[i] = v2;
-    // Bath work: the kinetic energy the thermal update changed, plus the work
-    // the kick force would have done over the displacement the bath added to
-    // the plain drift (so that kinetic + potential - this closes), plus the
-    // buoyancy, which the kernel's field potential does not know about.
-    work += 0.5 * m * (v2.squaredNorm() - v1.squaredNorm()) - fk.dot(dx - dt * v1) -
-            mf * g.dot(plane_.inPlane(dx));
+    // Bath work, defined so that kinetic + potential - work is exactly
+    // conserved under constant forces: the kinetic energy the thermal update
+    // changed (the second kick then adds h fk.(v2 - v1) more than it would
+    // have to v1), minus the work the kick force does over the displacement
+    // the bath added to the plain drift, minus the buoyancy's work, which the
+    // kernel's field potential does not know about.
+    work += 0.5 * m * (v2.squaredNorm() - v1.squaredNorm()) + h * fk.dot(v2 - v1) -
+            fk.dot(dx - dt * v1) - mf * g.dot(plane_.inPlane(dx));
 
     // Rotation, same scheme with zeta_r = 8 pi mu a^3. Central forces exert
     // no torque, so this is thermal tumbling plus whatever torque others add.
@@ -72,7 +74,8 @@ Scalar Langevin::kickDrift(const MotionContext& c, BodyStore& b, const Index* id
     b.q[i] = integrateRotation(b.q[i], srb * uw, dt);
     const Vec3 w2 = (ra / srb) * uw + betaR / (2 * I);
     b.w[i] = w2;
-    work += 0.5 * I * (w2.squaredNorm() - w1.squaredNorm());
+    work += 0.5 * I * (w2.squaredNorm() - w1.squaredNorm()) +
+            h * plane_.aboutNormal(b.t[i]).dot(w2 - w1);
   }
   return work;
 }
