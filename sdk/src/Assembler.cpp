@@ -48,7 +48,9 @@ std::vector<std::pair<BodyId, BodyId>> initialNeighbours(const BodyStore& b,
       members.push_back(Index(k));
       rmax = std::max(rmax, b.radius[k]);
     }
-  const Scalar cell = 2 * rmax + tol;
+  // A little wider than the reach: touching spheres one cell apart must not
+  // fall two cells apart by rounding (a lattice at spacing 2r did).
+  const Scalar cell = (2 * rmax + tol) * (1 + 1e-6);
   auto key = [&](const Vec3& x, int dx, int dy, int dz) {
     const auto ix = std::int64_t(std::floor(x.x() / cell)) + dx;
     const auto iy = std::int64_t(std::floor(x.y() / cell)) + dy;
