@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 using namespace vedo;
@@ -151,4 +152,74 @@ TEST_CASE("polyhedra: two stacked cubes rest on each other without rocking") {
     CHECK(wMax < 1e-5);
     CHECK((s.bodies.x[top] - x0).norm() < 1e-8);
   }
+}
+
+TEST_CASE("polyhedra: sieving lets through every aggregate that fits the opening") {
+  // Reduced run: one shaken 4.75 mm sieve over a pan, aggregates whose
+  // intermediate dimension is 0.75 of the opening (they fit) or 1.3 of it
+  // (their two smallest dimensions do not fit), in random orientations.
+  const double op = 4.75e-3, L = 0.02;
+  std::ostringstream y;
+  y.precision(10);
+  y << "vedo: 1\nplugins: [walls, polyhedra]\n"
+    << "system: {dt: 1.5e-5, end_time: 10, fields: [{type: gravity, g: [0, 0, -9.81]}], skin: "
+       "1.0e-3}\n"
+    << "models:\n";
+  const char* shake = "{law: prescribed, amplitude: [0.002, 0.0012, 0.0016], frequency: 15}";
+  for (int k = 0; k < 6; ++k)
+    y << "  a" << k << ": {shape: polyhedron, generator: random-hull, seed: " << 40 + k
+      << ", size: " << (k < 3 ? 0.75 : 1.3) * op << ", points: 14, density: 2650, group: grains}\n";
+  y << "  sieve: {shape: sieve, half_length_x: " << L << ", half_length_y: " << L
+    << ", opening: " << op << ", wire: 1.4e-3, density: 0, group: box, behavior: " << shake << "}\n"
+    << "  pan: {shape: plate, half_length_x: 0.03, half_length_y: 0.03, thickness: 0.004, "
+       "density: 0, group: box, behavior: "
+    << shake << "}\n"
+    << "  wall: {shape: plate, half_length_x: 0.06, half_length_y: 0.06, thickness: 0.004, "
+       "density: 0, group: box, behavior: "
+    << shake << "}\n"
+    << "objects:\n  - {model: sieve, position: [0, 0, 0.02]}\n"
+    << "  - {model: pan, position: [0, 0, -0.002]}\n";
+  for (int s = -1; s <= 1; s += 2) {
+    y << "  - {model: wall, position: [" << s * (L + 0.002) << ", 0, 0.05], axis: [" << -s
+      << ", 0, 0]}\n";
+    y << "  - {model: wall, position: [0, " << s * (L + 0.002) << ", 0.05], axis: [0, " << -s
+      << ", 0]}\n";
+  }
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss;
+  int count = 0;
+  for (int layer = 0; layer < 2; ++layer)
+    for (int ix = 0; ix < 3; ++ix)
+      for (int iy = 0; iy < 3; ++iy, ++count) {
+        Quat q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+        q.normalize();
+        y << "  - {model: a" << count % 6 << ", position: [" << -0.012 + 0.012 * ix << ", "
+          << -0.012 + 0.012 * iy << ", " << 0.035 + 0.013 * layer << "], orientation: [" << q.w()
+          << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]}\n";
+      }
+  y << "interactions:\n";
+  for (const char* pair : {"[grains, grains]", "[grains, box]"})
+    y << "  - between: " << pair << "\n    solver: polyhedral-contact\n"
+      << "    params: {kn: 5000, restitution: 0.3, friction: 0.5}\n";
+  Assembly as = load(y.str());
+  Simulation& s = *as.simulation;
+  while (s.time() < 1.2) s.step();
+  const BodyStore& b = s.bodies;
+  double massAll = 0, massPassed = 0, massFits = 0;
+  int fitsAbove = 0, bigBelow = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const ShapeKind& kind = s.shapes[b.shape[k]];
+    if (kind.name != "polyhedron") continue;
+    const double dimB = kind.table.row(b.shapeRow[k])[3]; // dim_b
+    const bool fits = dimB < op, passed = b.x[k].z() < 0.02 - 0.0016;
+    massAll += b.mass[k];
+    massPassed += passed ? b.mass[k] : 0;
+    massFits += fits ? b.mass[k] : 0;
+    fitsAbove += fits && !passed;
+    bigBelow += !fits && passed;
+  }
+  INFO("passing " << 100 * massPassed / massAll << " % expected " << 100 * massFits / massAll);
+  CHECK(fitsAbove == 0);
+  CHECK(bigBelow == 0);
+  CHECK(std::abs(massPassed - massFits) / massAll < 0.05);
 }
