@@ -29,7 +29,12 @@ std::uint64_t pairKey(BodyId a, BodyId b) { return (std::uint64_t(a) << 32) ^ st
 struct Simulation::ThreadScratch {
   std::vector<Contact> contacts;
   std::vector<std::uint8_t> wasLive;
-  std::vector<Vec3> f, t; // private accumulators of threads other than the first
+  // Impacts on bodies another thread owns, applied after the batch loop.
+  struct Remote {
+    Index k;
+    Vec3 f, t;
+  };
+  std::vector<Remote> remote;
   std::vector<SolveTotals> totals;
   std::vector<std::uint64_t> records;
   Scalar worst = 0;
@@ -142,6 +147,10 @@ void Simulation::refreshNeighbours(bool force) {
       }
       continue;
     }
+    // Pairs ordered by i keep each thread's batches on its own bodies.
+    const auto byI = [](const PairRef& a, const PairRef& b) { return a.i < b.i; };
+    if (!std::is_sorted(G.pairs.begin(), G.pairs.end(), byI))
+      std::stable_sort(G.pairs.begin(), G.pairs.end(), byI);
     const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
     G.state.assign(G.pairs.size() * block, 0.0);
     G.live.assign(G.slots(), 0);
@@ -177,17 +186,26 @@ void Simulation::computeImpacts() {
   auto work = [&]() {
     const int tid = nt > 1 ? omp_get_thread_num() : 0;
     ThreadScratch& S = *scratch_[std::size_t(tid)];
+    // Each thread owns a contiguous range of bodies (a region of space, as
+    // bodies are in Morton order, and pair lists are ordered by i): it writes
+    // impacts on its own bodies directly and queues the few on others' bodies.
+    // No locks, no atomics, no per-thread copies of the force arrays; the sum
+    // order, and so the result, is fixed for a given thread count.
+    const Index lo = Index(n * std::size_t(tid) / std::size_t(nt));
+    const Index hi = Index(n * std::size_t(tid + 1) / std::size_t(nt));
     Vec3* F = bodies.f.data();
     Vec3* T = bodies.t.data();
-    if (tid > 0) {
-      S.f.assign(n, Vec3::Zero());
-      S.t.assign(n, Vec3::Zero());
-      F = S.f.data();
-      T = S.t.data();
-    } else {
-      std::fill(bodies.f.begin(), bodies.f.end(), Vec3::Zero());
-      std::fill(bodies.t.begin(), bodies.t.end(), Vec3::Zero());
-    }
+    std::fill(F + lo, F + hi, Vec3::Zero());
+    std::fill(T + lo, T + hi, Vec3::Zero());
+    S.remote.clear();
+    auto add = [&](Index k, const Vec3& f, const Vec3& t) {
+      if (k >= lo && k < hi) {
+        F[k] += f;
+        T[k] += t;
+      } else {
+        S.remote.push_back({k, f, t});
+      }
+    };
     for (std::size_t g = 0; g < groups.size(); ++g) {
       InteractionGroup& G = groups[g];
       const std::size_t npairs = G.pairs.size();
@@ -243,10 +261,8 @@ void Simulation::computeImpacts() {
           const bool checkOverlap = !G.bonded;
           for (std::size_t r = 0; r < nr; ++r) {
             const Contact& k = rec[r];
-            F[k.i] += k.force;
-            F[k.j] -= k.force;
-            T[k.i] += k.ri.cross(k.force) + k.couple;
-            T[k.j] -= k.rj.cross(k.force) + k.couple;
+            add(k.i, k.force, k.ri.cross(k.force) + k.couple);
+            add(k.j, -k.force, -(k.rj.cross(k.force) + k.couple));
             if (checkOverlap) {
               const Scalar ratio =
                   k.overlap / std::min(bodies.radius[k.i], bodies.radius[k.j]);
@@ -264,14 +280,13 @@ void Simulation::computeImpacts() {
     }
     if (nt > 1) {
 #pragma omp barrier
-      // Deterministic reduction: thread buffers are added in thread order.
-#pragma omp for schedule(static)
-      for (std::size_t k = 0; k < n; ++k) {
-        for (int o = 1; o < nt; ++o) {
-          bodies.f[k] += scratch_[std::size_t(o)]->f[k];
-          bodies.t[k] += scratch_[std::size_t(o)]->t[k];
-        }
-      }
+      // Queued impacts, applied by each owner in thread order.
+      for (int o = 0; o < nt; ++o)
+        for (const auto& r : scratch_[std::size_t(o)]->remote)
+          if (r.k >= lo && r.k < hi) {
+            F[r.k] += r.f;
+            T[r.k] += r.t;
+          }
     }
     };
   if (nt > 1) {
@@ -380,7 +395,19 @@ void Simulation::round(bool fusedStart) {
 
 void Simulation::checkHealth() {
   for (std::size_t k = 0; k < bodies.size(); ++k) {
-    if (bodies.x[k].allFinite() && bodies.v[k].allFinite() && bodies.w[k].allFinite()) continue;
+    const bool finite = bodies.x[k].allFinite() && bodies.v[k].allFinite() && bodies.w[k].allFinite();
+    // A body that crosses more than its own radius in one step can tunnel
+    // through others: the run is no longer meaningful (checked at every
+    // neighbour rebuild, which such a body triggers at once).
+    if (finite && bodies.invMass[k] > 0 && std::isfinite(bodies.radius[k]) &&
+        bodies.v[k].norm() * dt_ > bodies.radius[k]) {
+      std::ostringstream s;
+      s << "step " << step_ << ", t = " << t_ << " s: body id " << bodies.id[k] << " moves "
+        << bodies.v[k].norm() * dt_ << " m per step, more than its radius " << bodies.radius[k]
+        << " m; the run blew up (time step too large for the stiffness?)";
+      throw SimulationFault(s.str());
+    }
+    if (finite) continue;
     std::ostringstream s;
     s << "step " << step_ << ", t = " << t_ << " s: body id " << bodies.id[k] << " (model "
       << (bodies.model[k] < modelNames.size() ? modelNames[bodies.model[k]] : "?")

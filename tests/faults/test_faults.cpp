@@ -172,7 +172,9 @@ objects:
       INFO(bad << " / " << command << ": " << r.all());
       CHECK(r.signal == 0);
       CHECK(r.code == 1);
-      CHECK(has(r.err, "plugin error: " + path + ": "));
+      // Reported at the scenario's plugin entry (line 2), naming the library.
+      CHECK(has(r.err, std::string(bad) + ".yaml:2:"));
+      CHECK(has(r.err, path + ": "));
     }
   }
 }

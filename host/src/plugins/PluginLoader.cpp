@@ -115,6 +115,8 @@ const LoadedPlugin& PluginLoader::load(const std::string& nameOrPath, const Sour
         seenNames.push_back(f.substr(5, f.size() - 8));
     }
   }
+  std::sort(seenNames.begin(), seenNames.end());
+  seenNames.erase(std::unique(seenNames.begin(), seenNames.end()), seenNames.end());
   std::string dirs;
   for (const auto& dir : searchDirs()) dirs += (dirs.empty() ? "" : ", ") + dir;
   throw InputError(where, "plugin '" + nameOrPath + "' not found in the plugin path (" + dirs +
@@ -134,7 +136,13 @@ void PluginLoader::loadAll() {
       const std::string name = f.filename().string().substr(5, f.filename().string().size() - 8);
       bool have = false;
       for (const auto& l : loaded_) have = have || l.name == name;
-      if (!have) loadFile(fs::absolute(f).lexically_normal().string());
+      if (have) continue;
+      // One broken library must not hide the others from the listing.
+      try {
+        loadFile(fs::absolute(f).lexically_normal().string());
+      } catch (const Error& e) {
+        refused_.push_back(e.what());
+      }
     }
   }
 }

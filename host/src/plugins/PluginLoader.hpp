@@ -37,8 +37,10 @@ public:
   // (relative to baseDir). Throws InputError (at `where`) or PluginError.
   const LoadedPlugin& load(const std::string& nameOrPath, const SourceLoc& where,
                            const std::string& baseDir = "");
-  // Every vedo-*.so in the search path (for `vedo-sim plugins`).
+  // Every vedo-*.so in the search path (for `vedo-sim plugins`); libraries
+  // that are refused are skipped and listed by refused().
   void loadAll();
+  const std::vector<std::string>& refused() const { return refused_; }
   const std::vector<LoadedPlugin>& loaded() const { return loaded_; }
   // "spheres 1.0.0 (/path/vedo-spheres.so); ..." for the output file.
   std::string describe() const;
@@ -48,6 +50,7 @@ private:
   Registry& registry_;
   std::vector<std::string> dirs_;
   std::vector<LoadedPlugin> loaded_;
+  std::vector<std::string> refused_;
 };
 
 // Moves every factory of `from` into `to`; throws if a name is taken.

@@ -28,10 +28,20 @@ extern "C" void onSignal(int) { gInterrupt.store(1); }
 void loadScenarioPlugins(const Options& o, Registry& reg, PluginLoader& loader) {
   registerBuiltins(reg);
   for (const auto& d : o.pluginDirs) loader.addSearchDir(d);
-  std::vector<std::string> names = readPluginList(o.scenario);
-  if (!o.pluginOrder.empty()) names = o.pluginOrder;
+  std::vector<PluginEntry> entries = readPluginEntries(o.scenario);
+  if (!o.pluginOrder.empty()) {
+    entries.clear();
+    for (const auto& n : o.pluginOrder) entries.push_back({n, SourceLoc{"--plugin-order", 0, 0}});
+  }
   const std::string base = fs::path(o.scenario).parent_path().string();
-  for (const auto& n : names) loader.load(n, SourceLoc{o.scenario, 0, 0}, base);
+  for (const auto& e : entries) {
+    try {
+      loader.load(e.name, e.loc, base);
+    } catch (const PluginError& err) {
+      // A library that exists but is refused is reported at its entry too.
+      throw InputError(e.loc, err.what());
+    }
+  }
 }
 
 class Observer : public RunObserver {
@@ -40,11 +50,15 @@ public:
   void sample(const Simulation& s) override {
     const auto t0 = std::chrono::steady_clock::now();
     w_.write(s);
+    lastFrameTime = s.time();
+    anyFrame = true;
     outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   void progress(const Simulation& s) override { p_.update(s); }
   bool stopRequested() const override { return gInterrupt.load() != 0; }
   double outputSeconds = 0;
+  double lastFrameTime = 0;
+  bool anyFrame = false;
 
 private:
   ResultWriter& w_;
@@ -87,8 +101,13 @@ int runCommand(const Options& o) {
   } catch (const SimulationFault& e) {
     progress.finish(sim);
     writer.close();
-    std::fprintf(stderr, "vedo-sim: simulation stopped: %s\nvedo-sim: the frames written up to t = %g s are kept in %s\n",
-                 e.what(), double(sim.time()), out.c_str());
+    if (obs.anyFrame)
+      std::fprintf(stderr,
+                   "vedo-sim: simulation stopped: %s\nvedo-sim: the frames written up to t = %g s "
+                   "are kept in %s\n",
+                   e.what(), obs.lastFrameTime, out.c_str());
+    else
+      std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
     code = kExitFault;
   }
   std::signal(SIGINT, prevInt);
@@ -180,7 +199,8 @@ int pluginsCommand(const Options& o) {
     printFamily(reg.solvers, name, "solver");
     printFamily(reg.mediators, name, "mediator");
   }
-  return kExitOk;
+  for (const auto& r : loader.refused()) std::fprintf(stderr, "vedo-sim: refused plugin: %s\n", r.c_str());
+  return loader.refused().empty() ? kExitOk : kExitInput;
 }
 
 } // namespace vedo::host

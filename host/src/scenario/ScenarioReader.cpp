@@ -35,20 +35,31 @@ const Entry& topLevel(const YAML::Node& root, const Entry& rootE) {
 } // namespace
 
 namespace scenario {
+std::vector<PluginEntry> readPluginItems(const Entry& e) {
+  std::vector<PluginEntry> out;
+  for (const Entry& item : listItems(e, "plugin names or paths"))
+    out.push_back({text(item, "a plugin name or path"), item.loc});
+  return out;
+}
 std::vector<std::string> readPlugins(const Entry& e) {
   std::vector<std::string> out;
-  for (const Entry& item : listItems(e, "plugin names or paths"))
-    out.push_back(text(item, "a plugin name or path"));
+  for (auto& p : readPluginItems(e)) out.push_back(p.name);
   return out;
 }
 } // namespace scenario
 
-std::vector<std::string> readPluginList(const std::string& path) {
+std::vector<PluginEntry> readPluginEntries(const std::string& path) {
   const YAML::Node root = parseYaml(readText(path), path);
   const Entry rootE = rootEntry(root, path);
   const MapView top(topLevel(root, rootE), {}); // other keys: checked by the full read
-  if (const Entry* p = top.find("plugins")) return readPlugins(*p);
+  if (const Entry* p = top.find("plugins")) return readPluginItems(*p);
   return {};
+}
+
+std::vector<std::string> readPluginList(const std::string& path) {
+  std::vector<std::string> out;
+  for (auto& p : readPluginEntries(path)) out.push_back(p.name);
+  return out;
 }
 
 DOWorld readScenario(const std::string& path, const Registry& registry) {

@@ -14,6 +14,14 @@ namespace vedo::host {
 // them before the full read needs their registrations.
 std::vector<std::string> readPluginList(const std::string& path);
 
+// The same with where each entry stands, so a plugin that cannot be found or
+// loaded is reported at its line and column.
+struct PluginEntry {
+  std::string name;
+  SourceLoc loc;
+};
+std::vector<PluginEntry> readPluginEntries(const std::string& path);
+
 DOWorld readScenario(const std::string& path, const Registry& registry);
 
 // The same from text. `nameForMessages` is used in locations and for the
