@@ -69,3 +69,6 @@ add_subdirectory(plugins)
 if(VEDO_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# Plotting from result files (Python 3 with h5py and matplotlib).
+install(PROGRAMS tools/vedo-plot DESTINATION ${CMAKE_INSTALL_BINDIR})

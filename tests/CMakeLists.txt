@@ -33,3 +33,7 @@ if(NOT VEDO_SANITIZE)
     ${PROJECT_BINARY_DIR})
   set_tests_properties(sanitizers PROPERTIES TIMEOUT 1500)
 endif()
+
+# vedo-plot draws snapshots, contours and series from a real result file.
+add_test(NAME vedo-plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot/test_vedo_plot.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(vedo-plot PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
