@@ -37,3 +37,7 @@ endif()
 # vedo-plot draws snapshots, contours and series from a real result file.
 add_test(NAME vedo-plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot/test_vedo_plot.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(vedo-plot PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# A tiny run of the benchmark comparison (the peers are skipped if absent).
+add_test(NAME bench-smoke COMMAND ${PROJECT_SOURCE_DIR}/bench/smoke.sh $<TARGET_FILE:vedo-sim>)
+set_tests_properties(bench-smoke PROPERTIES TIMEOUT 600)

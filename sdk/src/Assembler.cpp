@@ -91,7 +91,15 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   Assembly a;
   a.simulation = std::make_unique<Simulation>();
   Simulation& sim = *a.simulation;
-  sim.world = w;
+  // The description without its body list: the bodies now live in the
+  // BodyStore, and a second copy of 1e5 DOStatus records would dominate the
+  // memory of a large run.
+  sim.world.file = w.file;
+  sim.world.text = w.text;
+  sim.world.plugins = w.plugins;
+  sim.world.system = w.system;
+  sim.world.models = w.models;
+  sim.world.interactions = w.interactions;
   const SystemParameter& sys = w.system;
   if (!(sys.dt > 0)) throw InputError(sys.dtLoc, "system.dt must be > 0 s");
   if (!(sys.endTime > 0)) throw InputError(sys.endLoc, "system.end_time must be > 0 s");

@@ -5,6 +5,7 @@
 #include "vedo/Simulation.hpp"
 
 #include <algorithm>
+#include <omp.h>
 #include <cmath>
 #include <limits>
 
@@ -34,11 +35,12 @@ bool BroadPhase::moved(const BodyStore& b) const {
   if (ref_.size() != b.size()) return true;
   const Scalar limit = 0.25 * s_.skin * s_.skin;
   const std::size_t n = b.size();
-  bool any = false;
+  int any = 0;
+#pragma omp parallel for schedule(static) reduction(| : any) if (n > 20000)
   for (std::size_t k = 0; k < n; ++k) {
     // NaN compares false, so a non-finite position also triggers a rebuild,
     // where the health check names it.
-    if (!((b.x[k] - ref_[k]).squaredNorm() <= limit)) any = true;
+    if (!((b.x[k] - ref_[k]).squaredNorm() <= limit)) any = 1;
   }
   if (any) return true;
   for (Index k : large_) {
@@ -142,10 +144,24 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     if (!g.bonded && std::isfinite(g.maxGap)) gapMax = std::max(gapMax, g.maxGap);
   const Scalar margin = s_.skin;
 
+  // Pairs are found in parallel into per-thread lists over contiguous ranges
+  // of bodies and joined in thread order: the same lists as a serial search,
+  // for any thread count.
+  const int nt = small_.size() > 20000 ? omp_get_max_threads() : 1;
+  std::vector<std::vector<std::vector<PairRef>>> local(
+      std::size_t(nt), std::vector<std::vector<PairRef>>(groups.size()));
+  auto join = [&]() {
+    for (auto& perThread : local)
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        groups[g].pairs.insert(groups[g].pairs.end(), perThread[g].begin(), perThread[g].end());
+        perThread[g].clear();
+      }
+  };
   auto emit = [&](Index i, Index j, std::uint32_t image) {
     const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
     if (code < 0) return;
-    InteractionGroup& g = groups[std::size_t(code >> 1)];
+    const InteractionGroup& g = groups[std::size_t(code >> 1)];
+    std::vector<PairRef>& out = local[std::size_t(nt > 1 ? omp_get_thread_num() : 0)][std::size_t(code >> 1)];
     if (g.bonded) return;
     if (b.invMass[i] == 0 && b.invMass[j] == 0) return; // neither can respond
     if (code & 1) {
@@ -156,9 +172,9 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         for (std::uint32_t m = 1; m < images_.size(); ++m)
           if ((images_[m] - s).squaredNorm() == 0) flipped = m;
       }
-      g.pairs.push_back({j, i, flipped});
+      out.push_back({j, i, flipped});
     } else {
-      g.pairs.push_back({i, j, image});
+      out.push_back({i, j, image});
     }
   };
   auto gapOf = [&](Index i, Index j) {
@@ -225,6 +241,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     const Vec3 L = s_.hi - s_.lo;
     // Walk the bodies in memory order (Morton order after a re-sort), so that
     // the pair list is ordered by i and the detector's accesses stay local.
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
     for (std::size_t si = 0; si < small_.size(); ++si) {
       const Index i = small_[si];
       const std::size_t c = cellOf_[si];
@@ -270,16 +287,21 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     }
   }
 
+  join();
+
   // Large bodies against small ones by surface distance, and among themselves.
   for (Index L : large_) {
     const ShapeKind& sk = shapes[b.shape[L]];
     const Scalar* row = sk.table.row(b.shapeRow[L]);
-    for (Index s : small_) {
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
+    for (std::size_t k = 0; k < small_.size(); ++k) {
+      const Index s = small_[k];
       const Scalar gmax = gapOf(s, L);
       if (gmax < 0) continue;
       if (b.invMass[s] == 0 && b.invMass[L] == 0) continue;
       if (sk.type->surfaceDistance(b, L, row, b.x[s]) < b.radius[s] + margin + gmax) emit(s, L, 0);
     }
+    join();
   }
   for (std::size_t a = 0; a < large_.size(); ++a)
     for (std::size_t c = a + 1; c < large_.size(); ++c) {
@@ -290,6 +312,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       if (!std::isfinite(reach) || (b.x[i] - b.x[j]).squaredNorm() < reach * reach)
         emit(i, j, 0);
     }
+  join();
 
   ref_ = b.x;
   refQ_ = b.q;

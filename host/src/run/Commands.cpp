@@ -79,6 +79,7 @@ int runCommand(const Options& o) {
   loadScenarioPlugins(o, reg, loader);
   DOWorld world = readScenario(o.scenario, reg);
   Assembly a = assemble(world, reg);
+  std::vector<DOStatus>().swap(world.bodies); // the BodyStore holds them now
   Simulation& sim = *a.simulation;
   const std::string out = defaultOutput(o, world);
   ResultWriter writer(out, sim, loader.describe());
@@ -128,6 +129,9 @@ int runCommand(const Options& o) {
   std::printf("  bodies %zu, contacts %llu, interaction instances %llu, neighbour rebuilds %llu, threads %d\n",
               sim.bodies.size(), (unsigned long long)sim.contactCount(),
               (unsigned long long)sim.pairCount(), (unsigned long long)sim.rebuilds(), sim.threads());
+  for (const auto& g : sim.groups)
+    std::printf("    %-60s contacts %llu, pairs %zu\n", g.name.c_str(),
+                (unsigned long long)g.contactsNow, g.pairs.size());
   std::printf("  time: contacts %.4f s, motion %.4f s, neighbours %.4f s, output %.4f s\n",
               tm.detectSolve, tm.motion, tm.neighbours, obs.outputSeconds);
   std::printf("  energy: kinetic %.6g J (rotational %.6g J), potential %.6g J, elastic %.6g J, dissipated %.6g J\n",
