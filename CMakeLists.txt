@@ -41,6 +41,9 @@ if(VEDO_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
   include(Catch)
+  # Catch2's main is the slowest file to compile: built once for all tests.
+  add_library(vedo-catch-main STATIC ${PROJECT_SOURCE_DIR}/tests/support/main.cpp)
+  target_link_libraries(vedo-catch-main PUBLIC Catch2::Catch2)
 endif()
 
 # vedo_plugin_tests(<plugin>): the plugin's tests/*.cpp as one Catch2
@@ -53,8 +56,8 @@ function(vedo_plugin_tests name)
   if(NOT _src)
     return()
   endif()
-  add_executable(test-plugin-${name} ${_src} ${PROJECT_SOURCE_DIR}/tests/support/main.cpp)
-  target_link_libraries(test-plugin-${name} PRIVATE ${name}-impl vedo-host Catch2::Catch2)
+  add_executable(test-plugin-${name} ${_src})
+  target_link_libraries(test-plugin-${name} PRIVATE ${name}-impl vedo-host vedo-catch-main)
   target_include_directories(test-plugin-${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_options(test-plugin-${name} PRIVATE ${VEDO_WARNINGS})
   target_compile_definitions(test-plugin-${name} PRIVATE

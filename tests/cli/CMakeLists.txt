@@ -1,6 +1,6 @@
 # vedo-sim's command line, run as a child process: messages and exit codes.
-add_executable(test-cli test_cli.cpp ${PROJECT_SOURCE_DIR}/tests/support/main.cpp)
-target_link_libraries(test-cli PRIVATE HDF5::HDF5 Catch2::Catch2)
+add_executable(test-cli test_cli.cpp)
+target_link_libraries(test-cli PRIVATE HDF5::HDF5 vedo-catch-main)
 target_compile_options(test-cli PRIVATE ${VEDO_WARNINGS})
 target_compile_definitions(test-cli PRIVATE VEDO_SIM="$<TARGET_FILE:vedo-sim>")
 add_dependencies(test-cli vedo-sim spheres walls contact-laws)

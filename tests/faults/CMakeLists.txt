@@ -20,8 +20,8 @@ endforeach()
 # Not a shared library at all: dlopen itself must fail, politely.
 file(WRITE ${VEDO_FAULT_PLUGIN_DIR}/vedo-garbage.so "this is not an ELF file\n")
 
-add_executable(test-faults test_faults.cpp ${PROJECT_SOURCE_DIR}/tests/support/main.cpp)
-target_link_libraries(test-faults PRIVATE vedo-host Catch2::Catch2)
+add_executable(test-faults test_faults.cpp)
+target_link_libraries(test-faults PRIVATE vedo-host vedo-catch-main)
 target_include_directories(test-faults PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
   ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_options(test-faults PRIVATE ${VEDO_WARNINGS})
