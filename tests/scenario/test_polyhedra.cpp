@@ -211,7 +211,8 @@ TEST_CASE("polyhedra: sieving lets through every aggregate that fits the opening
     const ShapeKind& kind = s.shapes[b.shape[k]];
     if (kind.name != "polyhedron") continue;
     const double dimB = kind.table.row(b.shapeRow[k])[3]; // dim_b
-    const bool fits = dimB < op, passed = b.x[k].z() < 0.02 - 0.0016;
+    const bool fits = dimB < op,
+               passed = b.x[k].z() < 0.012; // well below: wedged grains sit just under the screen
     massAll += b.mass[k];
     massPassed += passed ? b.mass[k] : 0;
     massFits += fits ? b.mass[k] : 0;
