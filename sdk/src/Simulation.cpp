@@ -173,7 +173,7 @@ void Simulation::computeImpacts() {
   std::size_t totalPairs = 0;
   for (const auto& g : groups) totalPairs += g.pairs.size();
   // Below a few chunks of work a parallel region costs more than it saves.
-  const int nt = totalPairs > 8 * kChunk ? int(scratch_.size()) : 1;
+  const int nt = totalPairs > 64 * kChunk ? int(scratch_.size()) : 1;
   for (auto& s : scratch_) {
     s->totals.assign(groups.size(), SolveTotals{});
     s->records.assign(groups.size(), 0);
@@ -335,7 +335,7 @@ void Simulation::moveBodies(Half half) {
   for (auto& m : motions) {
     const std::size_t n = m.bodies.size();
     if (n == 0) continue;
-    const int nt = n > 4096 ? int(scratch_.size()) : 1;
+    const int nt = n > 16384 ? int(scratch_.size()) : 1;
     Scalar sum = 0;
     std::exception_ptr err;
     if (nt == 1) {
