@@ -31,7 +31,10 @@ if(VEDO_NATIVE)
   list(APPEND VEDO_OPT_FLAGS -march=native)
 endif()
 if(VEDO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's flow analysis gives false maybe-uninitialized reports on
+  # libstdc++'s own std::function/std::regex once ASan instruments them.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

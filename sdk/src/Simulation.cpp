@@ -198,6 +198,9 @@ void Simulation::computeImpacts() {
     std::fill(F + lo, F + hi, Vec3::Zero());
     std::fill(T + lo, T + hi, Vec3::Zero());
     S.remote.clear();
+    const Scalar* radius = bodies.radius.data();
+    // Overlaps below half the stop limit need no closer look.
+    const Scalar overlapWatch = 0.5 * maxOverlapRatio_;
     auto add = [&](Index k, const Vec3& f, const Vec3& t) {
       if (k >= lo && k < hi) {
         F[k] += f;
@@ -263,9 +266,9 @@ void Simulation::computeImpacts() {
             const Contact& k = rec[r];
             add(k.i, k.force, k.ri.cross(k.force) + k.couple);
             add(k.j, -k.force, -(k.rj.cross(k.force) + k.couple));
-            if (checkOverlap) {
-              const Scalar ratio =
-                  k.overlap / std::min(bodies.radius[k.i], bodies.radius[k.j]);
+            // Division-free test first: only a suspicious overlap is measured.
+            if (checkOverlap && !(k.overlap <= overlapWatch * std::min(radius[k.i], radius[k.j]))) {
+              const Scalar ratio = k.overlap / std::min(radius[k.i], radius[k.j]);
               if (!(ratio <= S.worst)) {
                 S.worst = ratio;
                 S.worstI = k.i;

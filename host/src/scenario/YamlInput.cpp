@@ -72,8 +72,9 @@ MapView::MapView(const Entry& map, std::vector<std::string> allowed, const std::
   if (!map.node.IsMap()) expected(map, what);
   const std::string& file = map.loc.file;
   for (auto it = map.node.begin(); it != map.node.end(); ++it) {
-    const YAML::Node& key = it->first;
-    const YAML::Node& value = it->second;
+    // Copies: yaml-cpp's iterator yields a temporary pair, so a reference would dangle.
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
     const SourceLoc keyLoc = locOf(file, key.Mark());
     if (!key.IsScalar() || key.Scalar().empty())
       fail(keyLoc, prefix(map) + "expected a name as key, got " + describe(key));

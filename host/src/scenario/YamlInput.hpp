@@ -10,16 +10,7 @@
 #include <string>
 #include <vector>
 
-// GCC 12 flags yaml-cpp 0.7's inlined Node accessors as dangling-pointer
-// uses (a false positive of that compiler on that header).
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wdangling-pointer"
 #include <yaml-cpp/yaml.h>
-#pragma GCC diagnostic pop
-#else
-#include <yaml-cpp/yaml.h>
-#endif
 
 namespace vedo::host::scenario {
 
