@@ -5,7 +5,9 @@ namespace vedo {
 namespace {
 template <class T> void applyPerm(std::vector<T>& a, const std::vector<Index>& perm) {
   std::vector<T> out(a.size());
-  for (std::size_t k = 0; k < perm.size(); ++k) out[k] = a[perm[k]];
+  const std::int64_t n = std::int64_t(perm.size());
+#pragma omp parallel for schedule(static) if (n > 8192)
+  for (std::int64_t k = 0; k < n; ++k) out[std::size_t(k)] = a[perm[std::size_t(k)]];
   a.swap(out);
 }
 } // namespace

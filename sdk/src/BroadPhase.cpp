@@ -36,7 +36,7 @@ bool BroadPhase::moved(const BodyStore& b) const {
   const Scalar limit = 0.25 * s_.skin * s_.skin;
   const std::size_t n = b.size();
   int any = 0;
-#pragma omp parallel for schedule(static) reduction(| : any) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(| : any) if (n > 8192)
   for (std::size_t k = 0; k < n; ++k) {
     // NaN compares false, so a non-finite position also triggers a rebuild,
     // where the health check names it.
@@ -147,7 +147,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
   // Pairs are found in parallel into per-thread lists over contiguous ranges
   // of bodies and joined in thread order: the same lists as a serial search,
   // for any thread count.
-  const int nt = small_.size() > 20000 ? omp_get_max_threads() : 1;
+  const int nt = small_.size() > 4096 ? omp_get_max_threads() : 1;
   std::vector<std::vector<std::vector<PairRef>>> local(
       std::size_t(nt), std::vector<std::vector<PairRef>>(groups.size()));
   auto join = [&]() {

@@ -106,8 +106,13 @@ void Simulation::refreshNeighbours(bool force) {
   const auto t0 = Clock::now();
   checkHealth();
   // Carry contact history across the rebuild, keyed by the pair of body ids
-  // (indices change when bodies are re-sorted).
-  std::vector<std::unordered_map<std::uint64_t, std::size_t>> carried(groups.size());
+  // (indices change when bodies are re-sorted): the live contacts are saved
+  // as a sorted table that the new pairs look up by binary search.
+  struct Carried {
+    std::uint64_t key;
+    std::size_t at;
+  };
+  std::vector<std::vector<Carried>> carried(groups.size());
   std::vector<std::vector<Scalar>> oldState(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g) {
     InteractionGroup& G = groups[g];
@@ -121,8 +126,10 @@ void Simulation::refreshNeighbours(bool force) {
       oldState[g].insert(oldState[g].end(), G.state.begin() + std::ptrdiff_t(p * block),
                          G.state.begin() + std::ptrdiff_t((p + 1) * block));
       for (unsigned m = 0; m < G.maxPoints; ++m) oldState[g].push_back(G.live[p * G.maxPoints + m]);
-      carried[g][pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j])] = at;
+      carried[g].push_back({pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]), at});
     }
+    std::sort(carried[g].begin(), carried[g].end(),
+              [](const Carried& a, const Carried& b) { return a.key < b.key; });
   }
 
   broad_.wrap(bodies);
@@ -154,14 +161,20 @@ void Simulation::refreshNeighbours(bool force) {
     const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
     G.state.assign(G.pairs.size() * block, 0.0);
     G.live.assign(G.slots(), 0);
-    if (G.stateSize == 0) continue;
-    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
-      auto it = carried[g].find(pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]));
-      if (it == carried[g].end()) continue;
-      const Scalar* src = oldState[g].data() + it->second;
-      std::copy(src, src + block, G.state.begin() + std::ptrdiff_t(p * block));
+    if (G.stateSize == 0 || carried[g].empty()) continue;
+    const auto& table = carried[g];
+    const std::int64_t np = std::int64_t(G.pairs.size());
+#pragma omp parallel for schedule(static) if (np > 8192)
+    for (std::int64_t p = 0; p < np; ++p) {
+      const std::uint64_t key =
+          pairKey(bodies.id[G.pairs[std::size_t(p)].i], bodies.id[G.pairs[std::size_t(p)].j]);
+      auto it = std::lower_bound(table.begin(), table.end(), key,
+                                 [](const Carried& c, std::uint64_t k) { return c.key < k; });
+      if (it == table.end() || it->key != key) continue;
+      const Scalar* src = oldState[g].data() + it->at;
+      std::copy(src, src + block, G.state.begin() + std::ptrdiff_t(std::size_t(p) * block));
       for (unsigned m = 0; m < G.maxPoints; ++m)
-        G.live[p * G.maxPoints + m] = std::uint8_t(src[block + m]);
+        G.live[std::size_t(p) * G.maxPoints + m] = std::uint8_t(src[block + m]);
     }
   }
   timers_.neighbours += since(t0);
@@ -173,7 +186,7 @@ void Simulation::computeImpacts() {
   std::size_t totalPairs = 0;
   for (const auto& g : groups) totalPairs += g.pairs.size();
   // Below a few chunks of work a parallel region costs more than it saves.
-  const int nt = totalPairs > 64 * kChunk ? int(scratch_.size()) : 1;
+  const int nt = totalPairs > 16 * kChunk ? int(scratch_.size()) : 1;
   for (auto& s : scratch_) {
     s->totals.assign(groups.size(), SolveTotals{});
     s->records.assign(groups.size(), 0);
@@ -338,7 +351,7 @@ void Simulation::moveBodies(Half half) {
   for (auto& m : motions) {
     const std::size_t n = m.bodies.size();
     if (n == 0) continue;
-    const int nt = n > 16384 ? int(scratch_.size()) : 1;
+    const int nt = n > 4096 ? int(scratch_.size()) : 1;
     Scalar sum = 0;
     std::exception_ptr err;
     if (nt == 1) {
