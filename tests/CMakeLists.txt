@@ -16,7 +16,7 @@ endfunction()
 
 vedo_test_exe(unit)
 vedo_test_exe(host)
-vedo_test_exe(scenario)
+vedo_test_exe(scenario OpenMP::OpenMP_CXX)
 
 # Fault plugins, the command line and the installed SDK (tests/faults,
 # tests/cli, tests/out-of-tree).
