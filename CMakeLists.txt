@@ -28,7 +28,10 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 set(VEDO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Werror)
 set(VEDO_OPT_FLAGS)
 if(VEDO_NATIVE)
-  list(APPEND VEDO_OPT_FLAGS -march=native)
+  # With AVX-512, GCC 12 reports Eigen's use of its own intrinsics
+  # (avx512fintrin.h) as maybe-uninitialized: a false positive in the
+  # compiler's headers, silenced for native builds only.
+  list(APPEND VEDO_OPT_FLAGS -march=native -Wno-maybe-uninitialized)
 endif()
 if(VEDO_SANITIZE)
   # GCC 12's flow analysis gives false maybe-uninitialized reports on
