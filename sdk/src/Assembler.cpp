@@ -69,8 +69,8 @@ std::vector<std::pair<BodyId, BodyId>> initialNeighbours(const BodyStore& b,
           if (it == grid.end()) continue;
           for (Index j : it->second) {
             if (b.id[j] <= b.id[i]) continue;
-            const bool cross = (b.group[i] == ga && b.group[j] == gb) ||
-                               (b.group[i] == gb && b.group[j] == ga);
+            const bool cross =
+                (b.group[i] == ga && b.group[j] == gb) || (b.group[i] == gb && b.group[j] == ga);
             if (!cross) continue;
             // Gap to the wider body's own surface: a cylinder's or a plate's
             // bounding radius is not its surface (it would bond every sphere
@@ -211,21 +211,28 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   for (std::size_t k = 0; k < w.interactions.size(); ++k) {
     const IactModel& im = w.interactions[k];
     const int ga = indexIn(sim.groupNames, im.groupA), gb = indexIn(sim.groupNames, im.groupB);
-    if (ga < 0) throw InputError(im.loc, "unknown group '" + im.groupA + "'; " + suggest(im.groupA, sim.groupNames));
-    if (gb < 0) throw InputError(im.loc, "unknown group '" + im.groupB + "'; " + suggest(im.groupB, sim.groupNames));
+    if (ga < 0)
+      throw InputError(im.loc,
+                       "unknown group '" + im.groupA + "'; " + suggest(im.groupA, sim.groupNames));
+    if (gb < 0)
+      throw InputError(im.loc,
+                       "unknown group '" + im.groupB + "'; " + suggest(im.groupB, sim.groupNames));
     const auto gp = std::minmax(ga, gb);
     if (auto it = seenPairs.find(gp); it != seenPairs.end())
       throw InputError(im.loc, "groups '" + im.groupA + "' and '" + im.groupB +
                                    "' already interact (" + it->second.str() + ")");
     seenPairs[gp] = im.loc;
     const auto& sf = reg.solver(im.solver, im.solverLoc);
-    const Params sp = Params::validate(sf.params, im.params, im.paramsLoc.line ? im.paramsLoc : im.loc,
-                                       "solver '" + im.solver + "'");
+    const Params sp =
+        Params::validate(sf.params, im.params, im.paramsLoc.line ? im.paramsLoc : im.loc,
+                         "solver '" + im.solver + "'");
     for (std::size_t sa = 0; sa < nS; ++sa)
       for (std::size_t sb = 0; sb < nS; ++sb) {
-        const bool here = (present[ga][sa] && present[gb][sb]) || (present[gb][sa] && present[ga][sb]);
+        const bool here =
+            (present[ga][sa] && present[gb][sb]) || (present[gb][sa] && present[ga][sb]);
         if (!here || sb < sa) continue;
-        const bool canMove = (active[ga][sa] || active[gb][sb]) || (active[gb][sa] || active[ga][sb]);
+        const bool canMove =
+            (active[ga][sa] || active[gb][sb]) || (active[gb][sa] || active[ga][sb]);
         if (!canMove) continue; // walls against walls never need an Interaction
         const DetectorFactory* df = nullptr;
         if (!im.detector.empty()) {
@@ -237,8 +244,8 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
           std::vector<std::string> avail;
           for (auto& kv : reg.detectors.all())
             avail.push_back(kv.first + " (" + kv.second.shapeA + "|" + kv.second.shapeB + ")");
-          throw InputError(im.loc, "no contact detector for shapes '" + shapeNames[sa] +
-                                       "' and '" + shapeNames[sb] +
+          throw InputError(im.loc, "no contact detector for shapes '" + shapeNames[sa] + "' and '" +
+                                       shapeNames[sb] +
                                        "' (load a plugin that provides one); registered: " +
                                        suggest("", avail).substr(9));
         }
@@ -257,11 +264,13 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
         g.stateSize = g.solver->stateSize();
         g.maxGap = g.solver->maxGap();
         g.bonded = g.solver->bonded();
-        g.name = df->shapeA + "|" + df->shapeB + " " + im.solver + " (" + im.groupA + "-" + im.groupB + ")";
+        g.name = df->shapeA + "|" + df->shapeB + " " + im.solver + " (" + im.groupA + "-" +
+                 im.groupB + ")";
         if (g.bonded && im.bonds.kind == BondRule::Kind::None)
-          throw InputError(im.loc, "solver '" + im.solver +
-                                       "' acts on bonds only: give `bonds: initial-neighbours` or a "
-                                       "bond list");
+          throw InputError(im.loc,
+                           "solver '" + im.solver +
+                               "' acts on bonds only: give `bonds: initial-neighbours` or a "
+                               "bond list");
         if (!g.bonded && im.bonds.kind != BondRule::Kind::None)
           throw InputError(im.bonds.loc, "solver '" + im.solver +
                                              "' is a contact law, not a bond; remove `bonds`");
@@ -282,19 +291,24 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
             for (auto& [p, q] : all) {
               // Keep only the bonds of this shape pair, oriented as A, B.
               const auto s1 = sim.bodies.shape[idx[p]], s2 = sim.bodies.shape[idx[q]];
-              if (s1 == g.shapeA && s2 == g.shapeB) g.bondIds.push_back({p, q});
-              else if (s2 == g.shapeA && s1 == g.shapeB) g.bondIds.push_back({q, p});
+              if (s1 == g.shapeA && s2 == g.shapeB)
+                g.bondIds.push_back({p, q});
+              else if (s2 == g.shapeA && s1 == g.shapeB)
+                g.bondIds.push_back({q, p});
             }
           } else {
             std::map<BodyId, Index> idx;
             for (std::size_t i = 0; i < sim.bodies.size(); ++i) idx[sim.bodies.id[i]] = Index(i);
             for (auto& [p, q] : im.bonds.pairs) {
               if (!idx.count(p) || !idx.count(q))
-                throw InputError(im.bonds.loc, "bond " + std::to_string(p) + "-" + std::to_string(q) +
+                throw InputError(im.bonds.loc, "bond " + std::to_string(p) + "-" +
+                                                   std::to_string(q) +
                                                    " names a body id that does not exist");
               const auto s1 = sim.bodies.shape[idx[p]], s2 = sim.bodies.shape[idx[q]];
-              if (s1 == g.shapeA && s2 == g.shapeB) g.bondIds.push_back({p, q});
-              else if (s2 == g.shapeA && s1 == g.shapeB) g.bondIds.push_back({q, p});
+              if (s1 == g.shapeA && s2 == g.shapeB)
+                g.bondIds.push_back({p, q});
+              else if (s2 == g.shapeA && s1 == g.shapeB)
+                g.bondIds.push_back({q, p});
             }
           }
         }
@@ -324,8 +338,8 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
     for (int d = 0; d < 3; ++d)
       if (sys.periodic[d] && !(sys.boxHi[d] > sys.boxLo[d]))
         throw InputError(sys.periodicLoc, "the periodic cell needs hi > lo on every periodic axis");
-  sim.configure(sys.dt, nSteps, outEvery, field, sys.seed, skin, sys.maxOverlapRatio,
-                sys.sortEvery, sys.periodic, sys.boxLo, sys.boxHi);
+  sim.configure(sys.dt, nSteps, outEvery, field, sys.seed, skin, sys.maxOverlapRatio, sys.sortEvery,
+                sys.periodic, sys.boxLo, sys.boxHi);
   sim.setInteractionLookup(std::move(lookup), nS, nG);
   return a;
 }
@@ -340,6 +354,8 @@ Assembly assemble(const DOWorld& world, const Registry& registry) {
   return a;
 }
 
-void validate(const DOWorld& world, const Registry& registry) { build(world, registry, false); }
+void validate(const DOWorld& world, const Registry& registry) {
+  build(world, registry, false);
+}
 
 } // namespace vedo

@@ -5,9 +5,9 @@
 #include "vedo/Simulation.hpp"
 
 #include <algorithm>
-#include <omp.h>
 #include <cmath>
 #include <limits>
+#include <omp.h>
 
 namespace vedo {
 
@@ -161,7 +161,8 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
     if (code < 0) return;
     const InteractionGroup& g = groups[std::size_t(code >> 1)];
-    std::vector<PairRef>& out = local[std::size_t(nt > 1 ? omp_get_thread_num() : 0)][std::size_t(code >> 1)];
+    std::vector<PairRef>& out =
+        local[std::size_t(nt > 1 ? omp_get_thread_num() : 0)][std::size_t(code >> 1)];
     if (g.bonded) return;
     if (b.invMass[i] == 0 && b.invMass[j] == 0) return; // neither can respond
     if (code & 1) {
@@ -309,8 +310,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       const Scalar gmax = gapOf(i, j);
       if (gmax < 0) continue;
       const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
-      if (!std::isfinite(reach) || (b.x[i] - b.x[j]).squaredNorm() < reach * reach)
-        emit(i, j, 0);
+      if (!std::isfinite(reach) || (b.x[i] - b.x[j]).squaredNorm() < reach * reach) emit(i, j, 0);
     }
   join();
 

@@ -47,8 +47,7 @@ public:
       const Vec3 a = b.f[i] * b.invMass[i];
       Vec3 v = b.v[i] + (a + g0) * h0;
       v += (a + g) * h;
-      const Vec3 alpha =
-          angularAcceleration(b.q[i], b.w[i], b.t[i], b.inertia[i], b.invInertia[i]);
+      const Vec3 alpha = angularAcceleration(b.q[i], b.w[i], b.t[i], b.inertia[i], b.invInertia[i]);
       Vec3 w = b.w[i] + alpha * h0;
       // Euler's equations depend on w, so the second half uses the new w.
       w += angularAcceleration(b.q[i], w, b.t[i], b.inertia[i], b.invInertia[i]) * h;

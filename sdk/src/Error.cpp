@@ -34,8 +34,7 @@ std::string suggest(const std::string& given, const std::vector<std::string>& al
   // Only suggest names that are plausibly a typo of what was given.
   if (!close.empty() && best <= std::max<std::size_t>(2, given.size() / 3)) {
     out += "did you mean ";
-    for (std::size_t k = 0; k < close.size(); ++k)
-      out += (k ? " or '" : "'") + close[k] + "'";
+    for (std::size_t k = 0; k < close.size(); ++k) out += (k ? " or '" : "'") + close[k] + "'";
     out += "? ";
   }
   out += "allowed: ";

@@ -1,6 +1,6 @@
+#include "vedo/ExplicitMediator.hpp"
 #include "vedo/SimMediator.hpp"
 #include "vedo/Simulation.hpp"
-#include "vedo/ExplicitMediator.hpp"
 
 #include <algorithm>
 
@@ -23,7 +23,8 @@ void ExplicitMediator::run(Simulation& sim, RunObserver& obs) {
 
 void registerExplicitMediator(Registrar& r) {
   r.addMediator(makeFactory<ExplicitMediator, SimMediator>(
-      "explicit", "explicit DEM: the paper's round (impacts, fields, motion, contact refresh)", {}));
+      "explicit", "explicit DEM: the paper's round (impacts, fields, motion, contact refresh)",
+      {}));
 }
 
 } // namespace vedo

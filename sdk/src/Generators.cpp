@@ -74,8 +74,9 @@ std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<S
       const bool flat = hi[d] - lo[d] <= 0;
       a[d] = flat ? lo[d] : lo[d] + r;
       b[d] = flat ? lo[d] : hi[d] - r;
-      if (b[d] < a[d]) throw Error("random fill: a body of radius " + std::to_string(r) +
-                                   " does not fit in the box");
+      if (b[d] < a[d])
+        throw Error("random fill: a body of radius " + std::to_string(r) +
+                    " does not fit in the box");
     }
     bool placed = false;
     for (int attempt = 0; attempt < 100000 && !placed; ++attempt) {
@@ -103,8 +104,9 @@ std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<S
       }
     }
     if (!placed)
-      throw Error("random fill: could not place " + std::to_string(radii.size()) +
-                  " bodies without overlap; the box is too full (use a larger box or fewer bodies)");
+      throw Error(
+          "random fill: could not place " + std::to_string(radii.size()) +
+          " bodies without overlap; the box is too full (use a larger box or fewer bodies)");
   }
   return pos;
 }

@@ -15,9 +15,12 @@ std::string num(double v) {
 }
 const char* kindName(ParamKind k) {
   switch (k) {
-  case ParamKind::Scalar: return "a number";
-  case ParamKind::Vector: return "a vector of 3 numbers";
-  case ParamKind::Text: return "a name";
+  case ParamKind::Scalar:
+    return "a number";
+  case ParamKind::Vector:
+    return "a vector of 3 numbers";
+  case ParamKind::Text:
+    return "a name";
   }
   return "?";
 }
@@ -52,7 +55,8 @@ ParamSpec scalarParam(std::string name, std::string unit, double def, double min
 
 ParamSpec requiredScalar(std::string name, std::string unit, double min, double max,
                          std::string description) {
-  ParamSpec s = scalarParam(std::move(name), std::move(unit), 0.0, min, max, std::move(description));
+  ParamSpec s =
+      scalarParam(std::move(name), std::move(unit), 0.0, min, max, std::move(description));
   s.required = true;
   return s;
 }
@@ -104,8 +108,8 @@ Params Params::validate(const ParamSpecs& specs, const RawParams& raw, const Sou
     }
     const RawParam& v = it->second;
     if (v.kind != s.kind)
-      throw InputError(v.loc, "parameter '" + s.name + "' of " + owner + " must be " +
-                                  kindName(s.kind));
+      throw InputError(v.loc,
+                       "parameter '" + s.name + "' of " + owner + " must be " + kindName(s.kind));
     p.given_[s.name] = v.loc;
     if (s.kind == ParamKind::Scalar) {
       const double x = v.scalar;
@@ -151,7 +155,9 @@ const std::string& Params::text(const std::string& name) const {
   if (it == texts_.end()) throw Error("internal: undeclared text parameter '" + name + "'");
   return it->second;
 }
-bool Params::given(const std::string& name) const { return given_.count(name) != 0; }
+bool Params::given(const std::string& name) const {
+  return given_.count(name) != 0;
+}
 SourceLoc Params::loc(const std::string& name) const {
   auto it = given_.find(name);
   return it == given_.end() ? SourceLoc{} : it->second;

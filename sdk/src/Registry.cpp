@@ -13,11 +13,13 @@ namespace {
 template <class L>
 const auto& lookup(const L& list, const std::string& n, const SourceLoc& at, const char* what) {
   if (const auto* f = list.find(n)) return *f;
-  throw InputError(at, std::string("unknown ") + what + " '" + n + "'; " + suggest(n, list.names()));
+  throw InputError(at,
+                   std::string("unknown ") + what + " '" + n + "'; " + suggest(n, list.names()));
 }
 } // namespace
 
-const Factory<DiscreteObjectType>& Registry::shape(const std::string& n, const SourceLoc& at) const {
+const Factory<DiscreteObjectType>& Registry::shape(const std::string& n,
+                                                   const SourceLoc& at) const {
   return lookup(shapes, n, at, "shape");
 }
 const Factory<MotionLaw>& Registry::motion(const std::string& n, const SourceLoc& at) const {

@@ -23,7 +23,9 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::uint64_t pairKey(BodyId a, BodyId b) { return (std::uint64_t(a) << 32) ^ std::uint64_t(b); }
+std::uint64_t pairKey(BodyId a, BodyId b) {
+  return (std::uint64_t(a) << 32) ^ std::uint64_t(b);
+}
 } // namespace
 
 struct Simulation::ThreadScratch {
@@ -46,7 +48,9 @@ struct Simulation::ThreadScratch {
 Simulation::Simulation() = default;
 Simulation::~Simulation() = default;
 
-int Simulation::threads() const { return omp_get_max_threads(); }
+int Simulation::threads() const {
+  return omp_get_max_threads();
+}
 
 void Simulation::configure(Scalar dt, std::uint64_t nSteps, std::uint64_t outEvery,
                            const Vec3& field, std::uint64_t seed, Scalar skin,
@@ -88,7 +92,8 @@ void Simulation::rebuildIdMap() {
   idToIndex_.assign(std::size_t(maxId) + 1, kNoIndex);
   for (std::size_t k = 0; k < bodies.size(); ++k) idToIndex_[bodies.id[k]] = Index(k);
   for (auto& m : motions) m.bodies.clear();
-  for (std::size_t k = 0; k < bodies.size(); ++k) motions[bodies.motion[k]].bodies.push_back(Index(k));
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    motions[bodies.motion[k]].bodies.push_back(Index(k));
 }
 
 void Simulation::initialize() {
@@ -253,7 +258,8 @@ void Simulation::computeImpacts() {
           if (ss > 0) {
             std::copy(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns),
                       S.wasLive.begin());
-            std::fill(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns), 0);
+            std::fill(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns),
+                      0);
             for (std::size_t r = 0; r < nr; ++r) {
               const Index sl = rec[r].slot;
               if (!S.wasLive[sl - s0]) {
@@ -304,7 +310,7 @@ void Simulation::computeImpacts() {
             T[r.k] += r.t;
           }
     }
-    };
+  };
   if (nt > 1) {
 #pragma omp parallel num_threads(nt)
     work();
@@ -342,9 +348,12 @@ void Simulation::moveBodies(Half half) {
   prev.t = t_ - dt_;
   auto call = [&](const MotionLaw& law, const Index* ids, std::size_t cnt) {
     switch (half) {
-    case Half::First: return law.kickDrift(mc, bodies, ids, cnt);
-    case Half::Second: return law.kick(prev, bodies, ids, cnt);
-    default: return law.kickKickDrift(prev, mc, bodies, ids, cnt);
+    case Half::First:
+      return law.kickDrift(mc, bodies, ids, cnt);
+    case Half::Second:
+      return law.kick(prev, bodies, ids, cnt);
+    default:
+      return law.kickKickDrift(prev, mc, bodies, ids, cnt);
     }
   };
   Scalar exchanged = 0;
@@ -411,7 +420,8 @@ void Simulation::round(bool fusedStart) {
 
 void Simulation::checkHealth() {
   for (std::size_t k = 0; k < bodies.size(); ++k) {
-    const bool finite = bodies.x[k].allFinite() && bodies.v[k].allFinite() && bodies.w[k].allFinite();
+    const bool finite =
+        bodies.x[k].allFinite() && bodies.v[k].allFinite() && bodies.w[k].allFinite();
     // A body that crosses more than its own radius in one step can tunnel
     // through others: the run is no longer meaningful (checked at every
     // neighbour rebuild, which such a body triggers at once).

@@ -13,7 +13,7 @@ using namespace vedo;
 
 TEST_CASE("sphere on a plate: restitution and contact time of the linear law") {
   const double r = 0.01, rho = 2500, m = 4.0 / 3.0 * M_PI * r * r * r * rho;
-  const double omega = 1e5;        // undamped contact frequency
+  const double omega = 1e5; // undamped contact frequency
   const double kn = m * omega * omega;
   for (double e : {0.3, 0.5, 0.8, 0.95}) {
     const double v0 = e < 0.4 ? 7.0 : e < 0.6 ? 2.5 : 1.0;
@@ -25,8 +25,10 @@ TEST_CASE("sphere on a plate: restitution and contact time of the linear law") {
     y << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
       << "system: {dt: " << dt << ", end_time: 10, fields: [{type: gravity, g: [0, 0, -9.81]}]}\n"
       << "models:\n  ball: {shape: sphere, radius: " << r << ", density: " << rho << "}\n"
-      << "  plate: {shape: plate, half_length_x: 1, half_length_y: 1, density: 0, behavior: fixed}\n"
-      << "objects:\n  - {model: ball, position: [0, 0, " << r * 1.0001 << "], velocity: [0, 0, " << -v0 << "]}\n"
+      << "  plate: {shape: plate, half_length_x: 1, half_length_y: 1, density: 0, behavior: "
+         "fixed}\n"
+      << "objects:\n  - {model: ball, position: [0, 0, " << r * 1.0001 << "], velocity: [0, 0, "
+      << -v0 << "]}\n"
       << "  - {model: plate, position: [0, 0, 0]}\n"
       << "interactions:\n  - between: [ball, plate]\n    solver: spring-dashpot-friction\n"
       << "    params: {kn: " << kn << ", restitution: " << e << "}\n";

@@ -23,8 +23,10 @@ TEST_CASE("Hertz head-on impact of two equal elastic spheres") {
   y << "vedo: 1\nplugins: [spheres, contact-laws]\n"
     << "system: {dt: " << dt << ", end_time: 1}\n"
     << "models:\n  grain: {shape: sphere, radius: " << r << ", density: " << rho << "}\n"
-    << "objects:\n  - {model: grain, position: [" << -1.0001 * r << ", 0, 0], velocity: [" << v << ", 0, 0]}\n"
-    << "  - {model: grain, position: [" << 1.0001 * r << ", 0, 0], velocity: [" << -v << ", 0, 0]}\n"
+    << "objects:\n  - {model: grain, position: [" << -1.0001 * r << ", 0, 0], velocity: [" << v
+    << ", 0, 0]}\n"
+    << "  - {model: grain, position: [" << 1.0001 * r << ", 0, 0], velocity: [" << -v
+    << ", 0, 0]}\n"
     << "interactions:\n  - between: [grain, grain]\n    solver: hertz-mindlin\n"
     << "    params: {youngs_modulus: " << E << ", poisson_ratio: " << nu
     << ", restitution: 1.0, friction: 0.5}\n";

@@ -18,10 +18,12 @@ TEST_CASE("sliding sphere reaches pure rolling at 5/7 v0") {
   std::ostringstream y;
   y.precision(17);
   y << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
-    << "system: {dt: " << dt << ", end_time: 1, fields: [{type: gravity, g: [0, 0, " << -g << "]}]}\n"
+    << "system: {dt: " << dt << ", end_time: 1, fields: [{type: gravity, g: [0, 0, " << -g
+    << "]}]}\n"
     << "models:\n  ball: {shape: sphere, radius: " << r << ", density: " << rho << "}\n"
     << "  floor: {shape: plane, density: 0, behavior: fixed}\n"
-    << "objects:\n  - {model: ball, position: [0, 0, " << z0 << "], velocity: [" << v0 << ", 0, 0]}\n"
+    << "objects:\n  - {model: ball, position: [0, 0, " << z0 << "], velocity: [" << v0
+    << ", 0, 0]}\n"
     << "  - {model: floor, position: [0, 0, 0]}\n"
     << "interactions:\n  - between: [ball, floor]\n    solver: spring-dashpot-friction\n"
     << "    params: {kn: " << kn << ", damping_ratio: 0.7, friction: " << mu << "}\n";

@@ -16,7 +16,8 @@ public:
   Harness() : loader_(reg_) {
     registerBuiltins(reg_);
     loader_.addSearchDir(std::string(VEDO_BINARY_DIR) + "/lib/vedo/plugins");
-    for (const char* p : {"spheres", "walls", "contact-laws"}) loader_.load(p, SourceLoc{"test", 0, 0});
+    for (const char* p : {"spheres", "walls", "contact-laws"})
+      loader_.load(p, SourceLoc{"test", 0, 0});
   }
   Registry& registry() { return reg_; }
   host::PluginLoader& loader() { return loader_; }

@@ -20,7 +20,8 @@ public:
     m.boundingRadius = row[0];
     return m;
   }
-  Scalar surfaceDistance(const BodyStore& b, Index i, const Scalar* row, const Vec3& p) const override {
+  Scalar surfaceDistance(const BodyStore& b, Index i, const Scalar* row,
+                         const Vec3& p) const override {
     return (p - b.x[i]).norm() - row[0];
   }
   std::vector<std::string> rowNames() const override { return {"radius"}; }

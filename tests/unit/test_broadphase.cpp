@@ -106,6 +106,9 @@ TEST_CASE("blow-ups stop the run with a message naming the bodies and the time")
   Assembly a = assemble(w, reg());
   Simulation& s = *a.simulation;
   s.bodies.v[s.indexOf(1)] = Vec3(10, 0, 0);
-  CHECK_THROWS_WITH([&] { for (int k = 0; k < 100; ++k) s.step(); }(),
-                    Catch::Contains("bodies") && Catch::Contains("overlap") && Catch::Contains("t = "));
+  CHECK_THROWS_WITH(
+      [&] {
+        for (int k = 0; k < 100; ++k) s.step();
+      }(),
+      Catch::Contains("bodies") && Catch::Contains("overlap") && Catch::Contains("t = "));
 }

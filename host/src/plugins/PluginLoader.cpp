@@ -58,7 +58,9 @@ void mergeRegistry(Registry& to, Registry& from, const std::string& plugin) {
 
 PluginLoader::PluginLoader(Registry& registry) : registry_(registry) {}
 
-void PluginLoader::addSearchDir(const std::string& dir) { dirs_.push_back(dir); }
+void PluginLoader::addSearchDir(const std::string& dir) {
+  dirs_.push_back(dir);
+}
 
 std::vector<std::string> PluginLoader::searchDirs() const {
   std::vector<std::string> d = dirs_;
@@ -93,7 +95,8 @@ const LoadedPlugin& PluginLoader::load(const std::string& nameOrPath, const Sour
                       (nameOrPath.size() > 3 && nameOrPath.substr(nameOrPath.size() - 3) == ".so");
   if (isPath) {
     fs::path p = nameOrPath;
-    if (p.is_relative() && !baseDir.empty() && fs::exists(fs::path(baseDir) / p)) p = fs::path(baseDir) / p;
+    if (p.is_relative() && !baseDir.empty() && fs::exists(fs::path(baseDir) / p))
+      p = fs::path(baseDir) / p;
     if (!fs::exists(p)) throw InputError(where, "plugin file '" + nameOrPath + "' does not exist");
     return loadFile(fs::absolute(p).lexically_normal().string());
   }
@@ -152,8 +155,8 @@ const LoadedPlugin& PluginLoader::loadFile(const std::string& path) {
     if (l.path == path) return l;
   std::shared_ptr<boost::dll::shared_library> lib;
   try {
-    lib = std::make_shared<boost::dll::shared_library>(
-        path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+    lib = std::make_shared<boost::dll::shared_library>(path, boost::dll::load_mode::rtld_now |
+                                                                 boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
     throw PluginError(path + ": cannot load the library: " + e.what());
   }
@@ -173,8 +176,9 @@ const LoadedPlugin& PluginLoader::loadFile(const std::string& path) {
                       "; rebuild the plugin against this SDK");
   const std::string fp = d->fingerprint ? d->fingerprint : "";
   if (fp != VEDO_BUILD_FINGERPRINT)
-    throw PluginError(path + ": built with a different C++ toolchain or configuration (plugin: " +
-                      fp + "; host: " VEDO_BUILD_FINGERPRINT "); rebuild the plugin against this SDK");
+    throw PluginError(path +
+                      ": built with a different C++ toolchain or configuration (plugin: " + fp +
+                      "; host: " VEDO_BUILD_FINGERPRINT "); rebuild the plugin against this SDK");
   const std::string name = d->name ? d->name : "";
   for (const auto& l : loaded_)
     if (l.name == name)
@@ -202,7 +206,8 @@ const LoadedPlugin& PluginLoader::loadFile(const std::string& path) {
 
 std::string PluginLoader::describe() const {
   std::string s;
-  for (const auto& l : loaded_) s += (s.empty() ? "" : "; ") + l.name + " " + l.version + " (" + l.path + ")";
+  for (const auto& l : loaded_)
+    s += (s.empty() ? "" : "; ") + l.name + " " + l.version + " (" + l.path + ")";
   return s;
 }
 

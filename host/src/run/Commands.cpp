@@ -22,7 +22,9 @@ namespace vedo::host {
 namespace {
 
 std::atomic<int> gInterrupt{0};
-extern "C" void onSignal(int) { gInterrupt.store(1); }
+extern "C" void onSignal(int) {
+  gInterrupt.store(1);
+}
 
 // Loads the scenario's plugins (in its order) after the kernel built-ins.
 void loadScenarioPlugins(const Options& o, Registry& reg, PluginLoader& loader) {
@@ -83,15 +85,17 @@ int runCommand(const Options& o) {
   Simulation& sim = *a.simulation;
   const std::string out = defaultOutput(o, world);
   ResultWriter writer(out, sim, loader.describe());
-  Progress progress(o.quiet ? ProgressMode::Never
-                            : o.progress == "always" ? ProgressMode::Always
-                            : o.progress == "never"  ? ProgressMode::Never
-                                                     : ProgressMode::Auto);
+  Progress progress(o.quiet                  ? ProgressMode::Never
+                    : o.progress == "always" ? ProgressMode::Always
+                    : o.progress == "never"  ? ProgressMode::Never
+                                             : ProgressMode::Auto);
   Observer obs(writer, progress);
   if (!o.quiet)
-    std::fprintf(stderr, "vedo-sim: %zu bodies, %zu interaction groups, %llu steps of %g s, %d threads -> %s\n",
-                 sim.bodies.size(), sim.groups.size(), (unsigned long long)sim.totalSteps(),
-                 double(sim.dt()), sim.threads(), out.c_str());
+    std::fprintf(
+        stderr,
+        "vedo-sim: %zu bodies, %zu interaction groups, %llu steps of %g s, %d threads -> %s\n",
+        sim.bodies.size(), sim.groups.size(), (unsigned long long)sim.totalSteps(),
+        double(sim.dt()), sim.threads(), out.c_str());
   auto prevInt = std::signal(SIGINT, onSignal);
   auto prevTerm = std::signal(SIGTERM, onSignal);
   const std::uint64_t step0 = sim.stepIndex();
@@ -126,15 +130,18 @@ int runCommand(const Options& o) {
   std::printf("%s: %llu steps, t = %.6g s, wall %.3f s, %.4g particle-steps/s\n",
               interrupted ? "interrupted" : "done", (unsigned long long)steps, double(sim.time()),
               wall, pss);
-  std::printf("  bodies %zu, contacts %llu, interaction instances %llu, neighbour rebuilds %llu, threads %d\n",
+  std::printf("  bodies %zu, contacts %llu, interaction instances %llu, neighbour rebuilds %llu, "
+              "threads %d\n",
               sim.bodies.size(), (unsigned long long)sim.contactCount(),
-              (unsigned long long)sim.pairCount(), (unsigned long long)sim.rebuilds(), sim.threads());
+              (unsigned long long)sim.pairCount(), (unsigned long long)sim.rebuilds(),
+              sim.threads());
   for (const auto& g : sim.groups)
     std::printf("    %-60s contacts %llu, pairs %zu\n", g.name.c_str(),
                 (unsigned long long)g.contactsNow, g.pairs.size());
   std::printf("  time: contacts %.4f s, motion %.4f s, neighbours %.4f s, output %.4f s\n",
               tm.detectSolve, tm.motion, tm.neighbours, obs.outputSeconds);
-  std::printf("  energy: kinetic %.6g J (rotational %.6g J), potential %.6g J, elastic %.6g J, dissipated %.6g J\n",
+  std::printf("  energy: kinetic %.6g J (rotational %.6g J), potential %.6g J, elastic %.6g J, "
+              "dissipated %.6g J\n",
               double(e.kineticTranslational), double(e.kineticRotational), double(e.potential),
               double(e.elastic), double(e.dissipated));
   std::printf("  output: %s\n", out.c_str());
@@ -147,9 +154,9 @@ int checkCommand(const Options& o) {
   loadScenarioPlugins(o, reg, loader);
   DOWorld world = readScenario(o.scenario, reg);
   validate(world, reg);
-  std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n", o.scenario.c_str(),
-              world.models.size(), world.bodies.size(), world.interactions.size(),
-              loader.describe().c_str());
+  std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n",
+              o.scenario.c_str(), world.models.size(), world.bodies.size(),
+              world.interactions.size(), loader.describe().c_str());
   return kExitOk;
 }
 
@@ -167,8 +174,8 @@ void printSpecs(const ParamSpecs& specs) {
         << s.defaultVector.z() << "]";
     else
       d << "default '" << s.defaultText << "'";
-    std::printf("      %-20s %-8s %-28s %-22s %s\n", s.name.c_str(), s.unit.c_str(), d.str().c_str(),
-                s.rangeText().c_str(), s.description.c_str());
+    std::printf("      %-20s %-8s %-28s %-22s %s\n", s.name.c_str(), s.unit.c_str(),
+                d.str().c_str(), s.rangeText().c_str(), s.description.c_str());
   }
 }
 template <class L> void printFamily(const L& list, const std::string& plugin, const char* what) {
@@ -203,7 +210,8 @@ int pluginsCommand(const Options& o) {
     printFamily(reg.solvers, name, "solver");
     printFamily(reg.mediators, name, "mediator");
   }
-  for (const auto& r : loader.refused()) std::fprintf(stderr, "vedo-sim: refused plugin: %s\n", r.c_str());
+  for (const auto& r : loader.refused())
+    std::fprintf(stderr, "vedo-sim: refused plugin: %s\n", r.c_str());
   return loader.refused().empty() ? kExitOk : kExitInput;
 }
 

@@ -10,7 +10,7 @@ struct Options {
   std::string command;
   std::string scenario;
   std::vector<std::string> pluginDirs;
-  std::string output;     // overrides system.output.file
+  std::string output; // overrides system.output.file
   std::string progress = "auto";
   bool quiet = false;
   std::vector<std::string> pluginOrder; // (tests) reorder the scenario's plugin list
@@ -18,9 +18,9 @@ struct Options {
 
 // Exit codes.
 constexpr int kExitOk = 0;
-constexpr int kExitInput = 1;    // bad scenario, plugin or parameter
-constexpr int kExitUsage = 2;    // bad command line
-constexpr int kExitFault = 3;    // the simulation blew up
+constexpr int kExitInput = 1; // bad scenario, plugin or parameter
+constexpr int kExitUsage = 2; // bad command line
+constexpr int kExitFault = 3; // the simulation blew up
 constexpr int kExitInterrupted = 130;
 
 int runCommand(const Options& o);

@@ -57,10 +57,12 @@ void Progress::update(const Simulation& sim) {
 void Progress::draw(const Simulation& sim, bool final) {
   const double wall = wallSeconds();
   const std::uint64_t done = sim.stepIndex() - startStep_;
-  const std::uint64_t left = sim.totalSteps() > sim.stepIndex() ? sim.totalSteps() - sim.stepIndex() : 0;
+  const std::uint64_t left =
+      sim.totalSteps() > sim.stepIndex() ? sim.totalSteps() - sim.stepIndex() : 0;
   const double rate = wall > 0 ? double(done) / wall : 0;
   const double eta = rate > 0 ? double(left) / rate : -1;
-  const double pct = sim.totalSteps() ? 100.0 * double(sim.stepIndex()) / double(sim.totalSteps()) : 100;
+  const double pct =
+      sim.totalSteps() ? 100.0 * double(sim.stepIndex()) / double(sim.totalSteps()) : 100;
   const double pss = rate * double(sim.bodies.size());
   char line[256];
   std::snprintf(line, sizeof line,

@@ -12,19 +12,19 @@ namespace vedo {
 
 struct BodyStore {
   // Kinematic state.
-  std::vector<Vec3> x;     // centre of mass position
-  std::vector<Vec3> v;     // velocity
-  std::vector<Quat> q;     // orientation, body -> world, unit quaternion
-  std::vector<Vec3> w;     // angular velocity, world frame
+  std::vector<Vec3> x; // centre of mass position
+  std::vector<Vec3> v; // velocity
+  std::vector<Quat> q; // orientation, body -> world, unit quaternion
+  std::vector<Vec3> w; // angular velocity, world frame
   // Impacts accumulated during a step.
-  std::vector<Vec3> f;     // force
-  std::vector<Vec3> t;     // torque about the centre of mass
+  std::vector<Vec3> f; // force
+  std::vector<Vec3> t; // torque about the centre of mass
   // Mass properties.
-  std::vector<Scalar> mass;        // 0 for bodies of infinite mass
-  std::vector<Scalar> invMass;     // 0 for fixed / prescribed bodies
-  std::vector<Vec3> inertia;       // principal moments, body frame
-  std::vector<Vec3> invInertia;    // 0 for bodies that do not rotate freely
-  std::vector<Scalar> radius;      // bounding radius (the sphere's radius for spheres)
+  std::vector<Scalar> mass;     // 0 for bodies of infinite mass
+  std::vector<Scalar> invMass;  // 0 for fixed / prescribed bodies
+  std::vector<Vec3> inertia;    // principal moments, body frame
+  std::vector<Vec3> invInertia; // 0 for bodies that do not rotate freely
+  std::vector<Scalar> radius;   // bounding radius (the sphere's radius for spheres)
   // Identity and classification.
   std::vector<BodyId> id;
   std::vector<std::uint32_t> model;  // DOModel index

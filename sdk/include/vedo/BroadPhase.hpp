@@ -58,15 +58,14 @@ public:
   void classify(const BodyStore& b);
 
 private:
-
   Setup s_;
   std::vector<int> lookup_;
   std::size_t nShapes_ = 0, nGroups_ = 0;
-  std::vector<Vec3> ref_;     // positions at the last build
-  std::vector<Vec3> images_;  // periodic shifts, [0] = 0
-  std::vector<Quat> refQ_;    // orientations at the last build
+  std::vector<Vec3> ref_;    // positions at the last build
+  std::vector<Vec3> images_; // periodic shifts, [0] = 0
+  std::vector<Quat> refQ_;   // orientations at the last build
   std::uint64_t rebuilds_ = 0;
-  Scalar largeLimit_ = 0;     // bodies above this radius are "large"
+  Scalar largeLimit_ = 0; // bodies above this radius are "large"
   bool classified_ = false;
   std::vector<Index> small_, large_;
   std::vector<std::size_t> cellStart_, cellOf_;

@@ -16,17 +16,17 @@ struct PairRef {
 };
 
 struct Contact {
-  Index i, j;      // body indices
-  Index slot;      // history slot: pair * maxPoints + point
-  Index pair;      // index of the pair in the kind's list
-  Vec3 n;          // unit normal, from j towards i
-  Scalar overlap;  // > 0 penetration depth, < 0 gap
-  Scalar radius;   // effective radius of curvature R* (Hertz); infinity for flat-flat
-  Vec3 ri;         // from the centre of i to the contact point
-  Vec3 rj;         // from the (image-shifted) centre of j to the contact point
+  Index i, j;     // body indices
+  Index slot;     // history slot: pair * maxPoints + point
+  Index pair;     // index of the pair in the kind's list
+  Vec3 n;         // unit normal, from j towards i
+  Scalar overlap; // > 0 penetration depth, < 0 gap
+  Scalar radius;  // effective radius of curvature R* (Hertz); infinity for flat-flat
+  Vec3 ri;        // from the centre of i to the contact point
+  Vec3 rj;        // from the (image-shifted) centre of j to the contact point
   // Filled by the solver.
-  Vec3 force;      // on i at the contact point; j gets -force
-  Vec3 couple;     // pure moment on i (rolling resistance); j gets -couple
+  Vec3 force;  // on i at the contact point; j gets -force
+  Vec3 couple; // pure moment on i (rolling resistance); j gets -couple
 };
 
 // Storage the kernel owns; a detector writes the next record in place and

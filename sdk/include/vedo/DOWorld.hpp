@@ -24,8 +24,8 @@ struct SystemParameter {
   std::vector<FieldSpec> fields;
   std::string mediator = "explicit";
   RawParams mediatorParams;
-  Scalar skin = -1;        // neighbour skin; < 0: 0.2 x smallest radius
-  std::uint64_t seed = 1;  // for stochastic motion laws and generators
+  Scalar skin = -1;             // neighbour skin; < 0: 0.2 x smallest radius
+  std::uint64_t seed = 1;       // for stochastic motion laws and generators
   Scalar maxOverlapRatio = 0.5; // stop when overlap / radius exceeds this
   std::array<bool, 3> periodic{false, false, false};
   Vec3 boxLo = Vec3::Zero(), boxHi = Vec3::Zero(); // the periodic cell
@@ -56,7 +56,7 @@ struct DOStatus {
 
 struct BondRule {
   enum class Kind { None, InitialNeighbours, List } kind = Kind::None;
-  Scalar tolerance = 0; // InitialNeighbours: gap below which a bond is made
+  Scalar tolerance = 0;                         // InitialNeighbours: gap below which a bond is made
   std::vector<std::pair<BodyId, BodyId>> pairs; // List
   SourceLoc loc;
 };

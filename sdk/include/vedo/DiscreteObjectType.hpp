@@ -13,10 +13,10 @@
 namespace vedo {
 
 struct MassProperties {
-  Scalar volume = 0;          // 0 or infinity for surfaces and unbounded bodies
+  Scalar volume = 0;                  // 0 or infinity for surfaces and unbounded bodies
   Vec3 inertiaPerMass = Vec3::Zero(); // principal moments / mass, body frame
-  Scalar boundingRadius = 0;  // about the centre of mass; infinity if unbounded
-  bool finite = true;         // false: the body can only be fixed or prescribed
+  Scalar boundingRadius = 0;          // about the centre of mass; infinity if unbounded
+  bool finite = true;                 // false: the body can only be fixed or prescribed
 };
 
 class DiscreteObjectType {
@@ -31,8 +31,7 @@ public:
   virtual Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
                                  const Vec3& p) const = 0;
   // Axis-aligned bounding box, for the domain extent; infinite entries allowed.
-  virtual void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo,
-                      Vec3& hi) const;
+  virtual void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const;
   // A size per body for output and glyphs (the radius for spheres).
   virtual Scalar displaySize(const Scalar* row) const { return row[0]; }
   // Names of the row's entries, for the HDF5 static table.

@@ -24,8 +24,8 @@ public:
   virtual void onCreate(const InteractionContext&, const Contact&, Scalar* /*state*/) const {}
   // Set force and couple of every contact; update history in
   // state + contact.slot * stateSize().
-  virtual void solve(const InteractionContext& ctx, Contact* contacts, std::size_t n,
-                     Scalar* state, SolveTotals& totals) const = 0;
+  virtual void solve(const InteractionContext& ctx, Contact* contacts, std::size_t n, Scalar* state,
+                     SolveTotals& totals) const = 0;
   // Whether a bond (or sticky contact) has ended and may be dropped.
   virtual bool broken(const Scalar* /*state*/) const { return false; }
 };

@@ -23,13 +23,13 @@ struct InteractionGroup {
   Scalar maxGap = 0;
   bool bonded = false;
 
-  std::vector<PairRef> pairs;         // candidates (or bonds), i has shape A
-  std::vector<Scalar> state;          // pairs * maxPoints * stateSize
-  std::vector<std::uint8_t> live;     // per slot: in contact at the last step
+  std::vector<PairRef> pairs;                     // candidates (or bonds), i has shape A
+  std::vector<Scalar> state;                      // pairs * maxPoints * stateSize
+  std::vector<std::uint8_t> live;                 // per slot: in contact at the last step
   std::vector<std::pair<BodyId, BodyId>> bondIds; // bonded groups only
 
-  SolveTotals totals;                 // of the last step
-  std::uint64_t contactsNow = 0;      // records handed to the solver, last step
+  SolveTotals totals;            // of the last step
+  std::uint64_t contactsNow = 0; // records handed to the solver, last step
 
   std::size_t slots() const { return pairs.size() * maxPoints; }
 };

@@ -14,11 +14,11 @@
 namespace vedo {
 
 struct MotionContext {
-  Scalar t = 0;      // time at the start of the step
+  Scalar t = 0; // time at the start of the step
   Scalar dt = 0;
-  std::uint64_t step = 0; // index of the step being taken (0-based)
+  std::uint64_t step = 0;                // index of the step being taken (0-based)
   Vec3 fieldAcceleration = Vec3::Zero(); // sum of uniform fields (gravity, centrifugal)
-  std::uint64_t seed = 0; // run seed, for stochastic laws
+  std::uint64_t seed = 0;                // run seed, for stochastic laws
 };
 
 class MotionLaw {

@@ -24,7 +24,7 @@ struct ParamSpec {
   std::string unit;        // SI unit, "-" for dimensionless
   std::string description; // one line
   bool required = false;
-  double defaultValue = 0.0;  // for Scalar
+  double defaultValue = 0.0; // for Scalar
   Vec3 defaultVector = Vec3::Zero();
   std::string defaultText;
   double min = -std::numeric_limits<double>::infinity();

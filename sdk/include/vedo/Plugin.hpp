@@ -28,18 +28,21 @@
 
 // Evaluated in the translation unit that includes it: a plugin's fingerprint
 // records how the plugin was built, the host's how the host was built.
-#define VEDO_BUILD_FINGERPRINT                                                                     \
-  VEDO_COMPILER ";cxx11abi=" VEDO_STR(_GLIBCXX_USE_CXX11_ABI) ";eigen=" VEDO_STR(                  \
-      EIGEN_WORLD_VERSION) "." VEDO_STR(EIGEN_MAJOR_VERSION) "." VEDO_STR(EIGEN_MINOR_VERSION)     \
-      ";eigen_align=" VEDO_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) ";scalar=double;sizeof_contact=" VEDO_STR( \
-          VEDO_CONTACT_SIZE)
+#define VEDO_BUILD_FINGERPRINT                                                                                                              \
+  VEDO_COMPILER                                                                                                                             \
+      ";cxx11abi=" VEDO_STR(_GLIBCXX_USE_CXX11_ABI) ";eigen=" VEDO_STR(EIGEN_WORLD_VERSION) "." VEDO_STR(EIGEN_MAJOR_VERSION) "." VEDO_STR( \
+          EIGEN_MINOR_VERSION) ";eigen_align=" VEDO_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) ";scalar="                                            \
+                                                                                      "double;"                                             \
+                                                                                      "sizeof_"                                             \
+                                                                                      "contact"                                             \
+                                                                                      "=" VEDO_STR(VEDO_CONTACT_SIZE)
 
 // sizeof(Contact) as a literal so that it can sit in the fingerprint string.
 #define VEDO_CONTACT_SIZE 152
 
 extern "C" {
 struct VedoPluginDescriptor {
-  std::uint32_t abi;       // VEDO_PLUGIN_ABI at build time
+  std::uint32_t abi; // VEDO_PLUGIN_ABI at build time
   const char* name;
   const char* version;
   const char* fingerprint; // VEDO_BUILD_FINGERPRINT at build time
@@ -66,13 +69,15 @@ inline int guardedRegister(void (*fn)(Registrar&), Registrar* r, char* err, std:
 //   static void registerAll(vedo::Registrar& r) { r.addSolver(...); }
 //   VEDO_PLUGIN("contact-laws", "1.0.0", registerAll)
 #define VEDO_PLUGIN(NAME, VERSION, FN)                                                             \
-  static_assert(sizeof(vedo::Contact) == VEDO_CONTACT_SIZE, "Contact layout changed");            \
+  static_assert(sizeof(vedo::Contact) == VEDO_CONTACT_SIZE, "Contact layout changed");             \
   namespace {                                                                                      \
   int vedoRegisterEntry(vedo::Registrar* r, char* err, std::size_t len) {                          \
     return vedo::detail::guardedRegister(&FN, r, err, len);                                        \
   }                                                                                                \
   const VedoPluginDescriptor vedoDescriptor{VEDO_PLUGIN_ABI, NAME, VERSION,                        \
                                             VEDO_BUILD_FINGERPRINT, &vedoRegisterEntry};           \
-  const VedoPluginDescriptor* vedoDescriptorPtr() { return &vedoDescriptor; }                     \
+  const VedoPluginDescriptor* vedoDescriptorPtr() {                                                \
+    return &vedoDescriptor;                                                                        \
+  }                                                                                                \
   }                                                                                                \
   BOOST_DLL_ALIAS(vedoDescriptorPtr, vedo_plugin)

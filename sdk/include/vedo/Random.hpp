@@ -16,7 +16,9 @@ inline std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-inline double uniform01(std::uint64_t& state) { return double(splitmix64(state) >> 11) * 0x1.0p-53; }
+inline double uniform01(std::uint64_t& state) {
+  return double(splitmix64(state) >> 11) * 0x1.0p-53;
+}
 
 // A stream seeded from several keys (seed, body id, step, ...).
 inline std::uint64_t hashKeys(std::uint64_t a, std::uint64_t b, std::uint64_t c = 0) {

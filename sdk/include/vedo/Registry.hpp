@@ -5,8 +5,8 @@
 #pragma once
 
 #include "vedo/ContactDetector.hpp"
-#include "vedo/Error.hpp"
 #include "vedo/DiscreteObjectType.hpp"
+#include "vedo/Error.hpp"
 #include "vedo/ImpactSolver.hpp"
 #include "vedo/MotionLaw.hpp"
 #include "vedo/Params.hpp"

@@ -18,10 +18,10 @@ namespace vedo {
 struct Energies {
   Scalar kineticTranslational = 0;
   Scalar kineticRotational = 0;
-  Scalar potential = 0;      // in the uniform fields, relative to the origin
-  Scalar elastic = 0;        // stored in contacts and bonds
-  Scalar dissipated = 0;     // by contacts since the start
-  Scalar exchanged = 0;      // taken out by motion laws (drag, thermostat)
+  Scalar potential = 0;  // in the uniform fields, relative to the origin
+  Scalar elastic = 0;    // stored in contacts and bonds
+  Scalar dissipated = 0; // by contacts since the start
+  Scalar exchanged = 0;  // taken out by motion laws (drag, thermostat)
   Scalar total() const { return kineticTranslational + kineticRotational + potential + elastic; }
 };
 
@@ -73,8 +73,8 @@ public:
   const Vec3& fieldAcceleration() const { return field_; }
 
   Energies energies() const;
-  std::uint64_t contactCount() const;  // records handed to solvers at the last step
-  std::uint64_t pairCount() const;     // Interaction instances held (candidates + bonds)
+  std::uint64_t contactCount() const; // records handed to solvers at the last step
+  std::uint64_t pairCount() const;    // Interaction instances held (candidates + bonds)
   std::uint64_t rebuilds() const { return broad_.rebuilds(); }
   const StepTimers& timers() const { return timers_; }
   int threads() const;
