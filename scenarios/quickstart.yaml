@@ -4,8 +4,8 @@ vedo: 1
 plugins: [spheres, walls, contact-laws]
 system:
   dt: 2.0e-5
-  end_time: 0.15
-  output: {file: quickstart.h5, every: 0.005}
+  end_time: 0.3
+  output: {file: quickstart.h5, every: 0.01}
   fields: [{type: gravity, g: [0, 0, -9.81]}]
 models:
   bead: {shape: sphere, radius: 1.0e-3, density: 2500, behavior: mobile, group: beads}
@@ -13,7 +13,7 @@ models:
   side: {shape: plate, half_length_x: 0.02, half_length_y: 0.03, density: 0, behavior: fixed, group: walls}
   post: {shape: cylinder, radius: 2.0e-3, half_length: 0.003, density: 7800, behavior: fixed, group: walls}
 objects:
-  - lattice: {model: bead, type: sc, origin: [-0.0099, -0.0099, 0.010], spacing: 2.2e-3, count: [10, 10, 20]}
+  - random_fill: {models: [{model: bead, count: 2000}], box: {lo: [-0.0115, -0.0115, 0.007], hi: [0.0115, 0.0115, 0.07]}, seed: 1}
   - {model: floor, position: [0, 0, 0]}
   - {model: side, position: [-0.012, 0, 0.03], axis: [1, 0, 0]}
   - {model: side, position: [0.012, 0, 0.03], axis: [-1, 0, 0]}
