@@ -21,6 +21,8 @@ for t in test-unit test-plugin-spheres test-plugin-walls test-plugin-contact-law
   echo "sanitized $t: ok"
 done
 out=$(mktemp -d)
-"$bin/bin/vedo-sim" run --quiet --output "$out/q.h5" "$src/scenarios/quickstart.yaml" >/dev/null
+# The quick start's pour, shortened: sanitized code runs about 10x slower.
+sed 's/end_time: .*/end_time: 0.06/' "$src/scenarios/quickstart.yaml" >"$out/quickstart.yaml"
+"$bin/bin/vedo-sim" run --quiet --output "$out/q.h5" "$out/quickstart.yaml" >/dev/null
 echo "sanitized vedo-sim run quickstart: ok"
 rm -rf "$out"
