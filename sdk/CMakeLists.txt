@@ -12,8 +12,17 @@ add_library(vedo-sdk SHARED
   src/Simulation.cpp
   src/Assembler.cpp
   src/BuiltinMotion.cpp
-  src/ExplicitMediator.cpp)
+  src/ConstrainedMotion.cpp
+  src/ZoneOfInterest.cpp
+  src/Relaxation.cpp
+  src/ExplicitMediator.cpp
+  src/measurements/Lookup.cpp
+  src/measurements/Builtins.cpp
+  src/measurements/PlanePassage.cpp
+  src/measurements/Extent.cpp
+  src/measurements/GranularTemperature.cpp)
 add_library(vedo::sdk ALIAS vedo-sdk)
+target_include_directories(vedo-sdk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(vedo-sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,5 +1,6 @@
 #include "vedo/Assembler.hpp"
 
+#include "vedo/BuiltinMeasurements.hpp"
 #include "vedo/BuiltinMotion.hpp"
 #include "vedo/Error.hpp"
 #include "vedo/ExplicitMediator.hpp"
@@ -17,6 +18,7 @@ void registerBuiltins(Registry& registry) {
   Registrar r(registry, "kernel");
   registerBuiltinMotion(r);
   registerExplicitMediator(r);
+  registerBuiltinMeasurements(r);
 }
 
 namespace {
@@ -25,10 +27,16 @@ struct ModelInfo {
   std::uint32_t shape = 0;
   std::vector<Scalar> row;
   MassProperties mp;
-  Scalar mass = 0;
+  Scalar mass = 0;         // density x volume
+  Scalar inertialMass = 0; // mass x density_factor
   std::uint32_t group = 0;
   bool responds = true;
 };
+
+bool declares(const ParamSpecs& specs, const std::string& name) {
+  return std::any_of(specs.begin(), specs.end(),
+                     [&](const ParamSpec& p) { return p.name == name; });
+}
 
 int indexIn(const std::vector<std::string>& v, const std::string& s) {
   auto it = std::find(v.begin(), v.end(), s);
@@ -100,6 +108,7 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   sim.world.system = w.system;
   sim.world.models = w.models;
   sim.world.interactions = w.interactions;
+  sim.world.measurements = w.measurements;
   const SystemParameter& sys = w.system;
   if (!(sys.dt > 0)) throw InputError(sys.dtLoc, "system.dt must be > 0 s");
   if (!(sys.endTime > 0)) throw InputError(sys.endLoc, "system.end_time must be > 0 s");
@@ -138,6 +147,10 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
     if (!(m.density >= 0) || !std::isfinite(m.density))
       throw InputError(m.densityLoc, "density of model '" + m.name + "' must be >= 0 kg/m^3");
     mi.mass = mi.mp.finite ? m.density * mi.mp.volume : 0;
+    if (!(m.densityFactor > 0) || !std::isfinite(m.densityFactor))
+      throw InputError(m.densityFactorLoc,
+                       "density_factor of model '" + m.name + "' must be > 0 (got " +
+                           std::to_string(m.densityFactor) + ")");
     if (mi.responds && !(mi.mass > 0))
       throw InputError(m.loc, "model '" + m.name + "' has behavior '" + m.behavior +
                                   "', which responds to forces, so it needs a finite mass: " +
@@ -145,6 +158,15 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
                                                 : "shape '" + m.shape +
                                                       "' is unbounded; use behavior fixed or "
                                                       "prescribed"));
+    // Mass scaling and the external force, resolved once per model (see
+    // MotionKind): the bodies carry the scaled inertia, the law receives one
+    // acceleration per model.
+    mi.inertialMass = mi.mass * m.densityFactor;
+    if (mi.responds) {
+      mk.fieldScale = 1 / m.densityFactor;
+      if (declares(mf.params, kExternalForce))
+        mk.ownAcceleration = mp.vector(kExternalForce) / mi.inertialMass;
+    }
     mi.group = std::uint32_t(indexIn(sim.groupNames, m.group));
     sim.modelNames.push_back(m.name);
     sim.motions.push_back(std::move(mk));
@@ -177,9 +199,9 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
       b.v[k] = mi.responds ? s.velocity : Vec3::Zero();
       b.q[k] = s.orientation.normalized();
       b.w[k] = mi.responds ? s.angularVelocity : Vec3::Zero();
-      b.mass[k] = mi.mass;
-      b.invMass[k] = mi.responds ? 1 / mi.mass : 0;
-      b.inertia[k] = mi.mass * mi.mp.inertiaPerMass;
+      b.mass[k] = mi.inertialMass;
+      b.invMass[k] = mi.responds ? 1 / mi.inertialMass : 0;
+      b.inertia[k] = mi.inertialMass * mi.mp.inertiaPerMass;
       for (int d = 0; d < 3; ++d)
         b.invInertia[k][d] = (mi.responds && b.inertia[k][d] > 0) ? 1 / b.inertia[k][d] : 0;
       b.radius[k] = mi.mp.boundingRadius;
@@ -341,6 +363,15 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   sim.configure(sys.dt, nSteps, outEvery, field, sys.seed, skin, sys.maxOverlapRatio, sys.sortEvery,
                 sys.periodic, sys.boxLo, sys.boxHi);
   sim.setInteractionLookup(std::move(lookup), nS, nG);
+  if (sys.zone) sim.setZone(sys.zoneLo, sys.zoneHi);
+
+  for (const auto& ms : w.measurements) {
+    const auto& mf = reg.measurement(ms.type, ms.typeLoc);
+    auto m = mf.make(Params::validate(mf.params, ms.params, ms.loc,
+                                      "measurement '" + ms.name + "' (" + ms.type + ")"));
+    m->bind(sim, ms.loc);
+    a.measurements.push_back({ms.name, ms.type, std::move(m)});
+  }
   return a;
 }
 
@@ -351,6 +382,8 @@ Assembly assemble(const DOWorld& world, const Registry& registry) {
   if (a.simulation->bodies.size() == 0)
     throw InputError(world.system.loc, "the scenario places no bodies (objects: is empty)");
   a.simulation->initialize();
+  const SystemParameter& sys = world.system;
+  if (sys.relaxSteps > 0) a.simulation->relax(sys.relaxSteps, sys.relaxOverlap);
   return a;
 }
 

@@ -4,7 +4,7 @@ namespace vedo {
 
 namespace {
 template <class T> void applyPerm(std::vector<T>& a, const std::vector<Index>& perm) {
-  std::vector<T> out(a.size());
+  std::vector<T> out(perm.size()); // shorter than a: keeps only the listed ones
   const std::int64_t n = std::int64_t(perm.size());
 #pragma omp parallel for schedule(static) if (n > 8192)
   for (std::int64_t k = 0; k < n; ++k) out[std::size_t(k)] = a[perm[std::size_t(k)]];

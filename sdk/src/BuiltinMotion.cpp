@@ -1,6 +1,6 @@
 // The kernel's own motion laws: velocity Verlet for free bodies, fixed bodies,
-// and prescribed motion. They are registered through the same registry as
-// plugin laws (registerBuiltins), so they have no special status.
+// and prescribed motion (constrained motion is in ConstrainedMotion.cpp). They are registered
+// through the same registry as plugin laws (registerBuiltins), so they have no special status.
 #include "vedo/BuiltinMotion.hpp"
 
 #include <cmath>
@@ -108,9 +108,15 @@ private:
 
 } // namespace
 
+ParamSpec externalForceParam() {
+  return vectorParam(kExternalForce, "N", Vec3::Zero(),
+                     "constant force on each body of the model, world frame");
+}
+
 void registerBuiltinMotion(Registrar& r) {
   r.addMotionLaw(makeFactory<Mobile, MotionLaw>(
-      "mobile", "free rigid body: velocity Verlet with unit-quaternion rotation", {}));
+      "mobile", "free rigid body: velocity Verlet with unit-quaternion rotation",
+      {externalForceParam()}));
   r.addMotionLaw(makeFactory<Fixed, MotionLaw>("fixed", "does not move", {}));
   r.addMotionLaw(makeFactory<Prescribed, MotionLaw>(
       "prescribed",
@@ -121,6 +127,7 @@ void registerBuiltinMotion(Registrar& r) {
        vectorParam("amplitude", "m", Vec3::Zero(), "shaking amplitude A"),
        scalarParam("frequency", "Hz", 0.0, 0.0, 1e9, "shaking frequency f"),
        scalarParam("phase", "rad", 0.0, -1e3, 1e3, "shaking phase")}));
+  registerConstrainedMotion(r);
 }
 
 } // namespace vedo

@@ -44,8 +44,15 @@ std::vector<Vec3> latticeSites(LatticeType type, const Vec3& origin, Scalar a,
   return out;
 }
 
-std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<Scalar>& radii,
-                             std::uint64_t seed, Scalar minGap) {
+namespace {
+
+// Places spheres of the given radii one by one (largest first) at centres
+// drawn by `draw` until one clears every body placed so far; `draw` returns
+// false for a candidate outside the region. A hash grid of cell 2 rmax + gap
+// keeps the clearance test local. Throws Error when the budget runs out.
+template <class Draw>
+std::vector<Vec3> fill(const Vec3& origin, const std::vector<Scalar>& radii, std::uint64_t seed,
+                       Scalar minGap, const Draw& draw) {
   if (radii.empty()) return {};
   // Place the largest first: it is the hardest to fit.
   std::vector<std::size_t> order(radii.size());
@@ -55,9 +62,9 @@ std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<S
   const Scalar rmax = radii[order.front()];
   const Scalar cell = 2 * rmax + minGap;
   auto key = [&](const Vec3& p) {
-    const std::int64_t ix = std::int64_t(std::floor((p.x() - lo.x()) / cell));
-    const std::int64_t iy = std::int64_t(std::floor((p.y() - lo.y()) / cell));
-    const std::int64_t iz = std::int64_t(std::floor((p.z() - lo.z()) / cell));
+    const std::int64_t ix = std::int64_t(std::floor((p.x() - origin.x()) / cell));
+    const std::int64_t iy = std::int64_t(std::floor((p.y() - origin.y()) / cell));
+    const std::int64_t iz = std::int64_t(std::floor((p.z() - origin.z()) / cell));
     return std::array<std::int64_t, 3>{ix, iy, iz};
   };
   auto hash = [](std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -69,19 +76,10 @@ std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<S
   std::uint64_t state = seed;
   for (std::size_t k : order) {
     const Scalar r = radii[k];
-    Vec3 a, b;
-    for (int d = 0; d < 3; ++d) {
-      const bool flat = hi[d] - lo[d] <= 0;
-      a[d] = flat ? lo[d] : lo[d] + r;
-      b[d] = flat ? lo[d] : hi[d] - r;
-      if (b[d] < a[d])
-        throw Error("random fill: a body of radius " + std::to_string(r) +
-                    " does not fit in the box");
-    }
     bool placed = false;
     for (int attempt = 0; attempt < 100000 && !placed; ++attempt) {
       Vec3 p;
-      for (int d = 0; d < 3; ++d) p[d] = a[d] + (b[d] - a[d]) * uniform01(state);
+      if (!draw(r, state, p)) continue;
       const auto c = key(p);
       bool ok = true;
       for (int dx = -1; dx <= 1 && ok; ++dx)
@@ -104,11 +102,92 @@ std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<S
       }
     }
     if (!placed)
-      throw Error(
-          "random fill: could not place " + std::to_string(radii.size()) +
-          " bodies without overlap; the box is too full (use a larger box or fewer bodies)");
+      throw Error("random fill: could not place " + std::to_string(radii.size()) +
+                  " bodies without overlap; the region is too full (use a larger region or "
+                  "fewer bodies)");
   }
   return pos;
+}
+
+// Two unit vectors completing `axis` (unit) to a right-handed frame.
+void completeFrame(const Vec3& axis, Vec3& u, Vec3& w) {
+  u = (std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(axis).normalized();
+  w = axis.cross(u);
+}
+
+} // namespace
+
+std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<Scalar>& radii,
+                             std::uint64_t seed, Scalar minGap) {
+  for (Scalar r : radii)
+    for (int d = 0; d < 3; ++d)
+      if (hi[d] - lo[d] > 0 && hi[d] - r < lo[d] + r)
+        throw Error("random fill: a body of radius " + std::to_string(r) +
+                    " does not fit in the box");
+  return fill(lo, radii, seed, minGap, [&](Scalar r, std::uint64_t& state, Vec3& p) {
+    for (int d = 0; d < 3; ++d) {
+      const bool flat = hi[d] - lo[d] <= 0;
+      const Scalar a = flat ? lo[d] : lo[d] + r, b = flat ? lo[d] : hi[d] - r;
+      p[d] = a + (b - a) * uniform01(state);
+    }
+    return true;
+  });
+}
+
+std::vector<Vec3> randomFillFrustum(const Frustum& f, const std::vector<Scalar>& radii,
+                                    std::uint64_t seed, Scalar minGap) {
+  if (!(f.height > 0) || !(f.radiusBase >= 0) || !(f.radiusTop >= 0) ||
+      !(f.radiusBase > 0 || f.radiusTop > 0) || !(f.axis.norm() > 0))
+    throw Error("random fill: a cylinder or cone needs a height > 0, radii >= 0 (not both 0) "
+                "and a non-zero axis");
+  const Vec3 axis = f.axis.normalized();
+  Vec3 u, w;
+  completeFrame(axis, u, w);
+  const Scalar rmax = std::max(f.radiusBase, f.radiusTop);
+  // The side is the line from (radiusBase, 0) to (radiusTop, height) in the
+  // (distance from the axis, height) half plane; a centre at distance
+  // (R(z) - rho) H / L from it, L the side's length, clears it by that much.
+  const Scalar slant = std::hypot(f.height, f.radiusBase - f.radiusTop);
+  const Scalar cosine = f.height / slant;
+  for (Scalar r : radii)
+    if (2 * r > f.height || r / cosine > rmax)
+      throw Error("random fill: a body of radius " + std::to_string(r) +
+                  " does not fit in the cylinder or cone");
+  return fill(f.base - rmax * Vec3::Ones(), radii, seed, minGap,
+              [&](Scalar r, std::uint64_t& state, Vec3& p) {
+                const Scalar z = r + (f.height - 2 * r) * uniform01(state);
+                const Scalar a = (2 * uniform01(state) - 1) * rmax;
+                const Scalar b = (2 * uniform01(state) - 1) * rmax;
+                const Scalar rho = std::hypot(a, b);
+                const Scalar wall = f.radiusBase + (f.radiusTop - f.radiusBase) * z / f.height;
+                if ((wall - rho) * cosine < r) return false;
+                p = f.base + z * axis + a * u + b * w;
+                return true;
+              });
+}
+
+std::vector<PlatePose> plateRing(const Vec3& centre, const Vec3& axis, Scalar radius, int count,
+                                 Scalar tilt, Scalar phase) {
+  if (count < 1 || !(radius > 0) || !(axis.norm() > 0))
+    throw Error("ring of plates: needs count >= 1, radius > 0 and a non-zero axis");
+  const Vec3 a = axis.normalized();
+  Vec3 u, w;
+  completeFrame(a, u, w);
+  std::vector<PlatePose> out;
+  for (int k = 0; k < count; ++k) {
+    const Scalar th = phase + 2 * M_PI * k / count;
+    const Vec3 radial = std::cos(th) * u + std::sin(th) * w;
+    const Vec3 tangent = a.cross(radial);
+    // Local z: the face towards the axis, tipped by `tilt` towards +axis (a
+    // funnel's wall faces inwards and up); local x: along the ring.
+    const Vec3 normal = -std::cos(tilt) * radial + std::sin(tilt) * a;
+    Mat3 frame;
+    frame.col(0) = tangent;
+    frame.col(1) = normal.cross(tangent);
+    frame.col(2) = normal;
+    out.push_back({centre + radius * radial, Quat(frame).normalized()});
+  }
+  return out;
 }
 
 } // namespace vedo

@@ -163,4 +163,10 @@ SourceLoc Params::loc(const std::string& name) const {
   return it == given_.end() ? SourceLoc{} : it->second;
 }
 
+ParamSpec requiredText(std::string name, std::string description) {
+  ParamSpec s = textParam(std::move(name), "", {}, std::move(description));
+  s.required = true;
+  return s;
+}
+
 } // namespace vedo

@@ -34,6 +34,10 @@ const Factory<SimMediator>& Registry::mediator(const std::string& n, const Sourc
 const DetectorFactory& Registry::detector(const std::string& n, const SourceLoc& at) const {
   return lookup(detectors, n, at, "contact detector");
 }
+const Factory<Measurement>& Registry::measurement(const std::string& n,
+                                                  const SourceLoc& at) const {
+  return lookup(measurements, n, at, "measurement");
+}
 const DetectorFactory* Registry::detectorFor(const std::string& a, const std::string& b) const {
   auto it = detectorForPair.find(shapePairKey(a, b));
   return it == detectorForPair.end() ? nullptr : detectors.find(it->second);
@@ -68,6 +72,12 @@ void Registrar::addMediator(Factory<SimMediator> f) {
   f.plugin = plugin_;
   names_.push_back("mediator " + f.name);
   r_.mediators.add(std::move(f));
+}
+
+void Registrar::addMeasurement(Factory<Measurement> f) {
+  f.plugin = plugin_;
+  names_.push_back("measurement " + f.name);
+  r_.measurements.add(std::move(f));
 }
 
 } // namespace vedo

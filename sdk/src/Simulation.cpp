@@ -26,6 +26,12 @@ double since(Clock::time_point t0) {
 std::uint64_t pairKey(BodyId a, BodyId b) {
   return (std::uint64_t(a) << 32) ^ std::uint64_t(b);
 }
+
+// What the bodies of a model feel: the fields on their unscaled mass plus the
+// model's own constant force (see MotionKind).
+Vec3 modelAcceleration(const MotionKind& m, const Vec3& field) {
+  return m.fieldScale * field + m.ownAcceleration;
+}
 } // namespace
 
 struct Simulation::ThreadScratch {
@@ -137,6 +143,9 @@ void Simulation::refreshNeighbours(bool force) {
               [](const Carried& a, const Carried& b) { return a.key < b.key; });
   }
 
+  // Bodies that left the zone of interest go now, while indices are being
+  // remade anyway (their history above is keyed by ids, so it is unaffected).
+  removeOutsideZone();
   broad_.wrap(bodies);
   if (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0) {
     bodies.permute(broad_.mortonOrder(bodies));
@@ -346,20 +355,23 @@ void Simulation::moveBodies(Half half) {
   MotionContext prev = mc;
   prev.step = step_ ? step_ - 1 : 0;
   prev.t = t_ - dt_;
+  MotionContext mcm = mc, prevm = prev;
   auto call = [&](const MotionLaw& law, const Index* ids, std::size_t cnt) {
     switch (half) {
     case Half::First:
-      return law.kickDrift(mc, bodies, ids, cnt);
+      return law.kickDrift(mcm, bodies, ids, cnt);
     case Half::Second:
-      return law.kick(prev, bodies, ids, cnt);
+      return law.kick(prevm, bodies, ids, cnt);
     default:
-      return law.kickKickDrift(prev, mc, bodies, ids, cnt);
+      return law.kickKickDrift(prevm, mcm, bodies, ids, cnt);
     }
   };
   Scalar exchanged = 0;
   for (auto& m : motions) {
     const std::size_t n = m.bodies.size();
     if (n == 0) continue;
+    mcm.fieldAcceleration = modelAcceleration(m, mc.fieldAcceleration);
+    prevm.fieldAcceleration = modelAcceleration(m, prev.fieldAcceleration);
     const int nt = n > 4096 ? int(scratch_.size()) : 1;
     Scalar sum = 0;
     std::exception_ptr err;
@@ -450,7 +462,8 @@ Energies Simulation::energies() const {
     e.kineticTranslational += 0.5 * m * bodies.v[k].squaredNorm();
     const Vec3 wb = bodies.q[k].conjugate() * bodies.w[k];
     e.kineticRotational += 0.5 * wb.dot(bodies.inertia[k].cwiseProduct(wb));
-    e.potential -= m * field_.dot(bodies.x[k]);
+    // The fields and the model's external force, as the law applies them.
+    e.potential -= m * modelAcceleration(motions[bodies.motion[k]], field_).dot(bodies.x[k]);
   }
   for (const auto& g : groups) e.elastic += g.totals.elasticEnergy;
   e.dissipated = dissipated_;

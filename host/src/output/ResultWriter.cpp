@@ -12,6 +12,9 @@
 //             total, contacts, pairs
 //   /frames   [T, N, 3] position, velocity, angular_velocity;
 //             [T, N, 4] orientation (w, x, y, z); row r is body /static/id[r]
+//   /measurements/<name>   (one group per scenario measurement; attribute
+//             type; its summary values as double attributes, set on close)
+//             [T] time and one dataset per column, attribute unit
 //
 // Every [T...] dataset has the same extent after each write: they are all
 // extended and written before the flush, and shrunk back if a write fails.
@@ -26,6 +29,7 @@
 #include <ctime>
 #include <exception>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 
 namespace vedo::host {
@@ -56,7 +60,10 @@ const SeriesSpec kSeries[] = {
     {"total", "J", false},
     {"contacts", "-", true},
     {"pairs", "-", true},
+    {"removed", "-", true}, // bodies that left the zone of interest so far
 };
+// The state of a body that the zone of interest removed.
+const double kRemoved = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kSeriesCount = sizeof kSeries / sizeof kSeries[0];
 
 std::string isoNow() {
@@ -238,12 +245,14 @@ void ResultWriter::createSeries() {
 
 void ResultWriter::mapRows(const Simulation& sim) {
   const BodyStore& b = sim.bodies;
-  if (b.size() != n_) {
+  // Fewer bodies than at the start: the zone of interest removed some; their
+  // rows hold NaN from then on.
+  if (b.size() > n_) {
     throw std::runtime_error("result output: the run has " + std::to_string(b.size()) +
                              " bodies, the file was made for " + std::to_string(n_));
   }
   rowIndex_.assign(n_, kNoIndex);
-  for (std::size_t k = 0; k < n_; ++k) {
+  for (std::size_t k = 0; k < b.size(); ++k) {
     std::size_t r;
     if (denseIds_) {
       r = std::size_t(b.id[k] - 1); // wraps for id 0, caught below
@@ -259,8 +268,40 @@ void ResultWriter::mapRows(const Simulation& sim) {
   }
 }
 
+void ResultWriter::addMeasurement(const std::string& name, const std::string& type,
+                                  Measurement& m) {
+  if (!frames_.empty()) throw std::logic_error("result output: measurements come before frames");
+  h5::Group all =
+      measurements_.empty() ? file_.createGroup("measurements") : file_.openGroup("measurements");
+  MeasurementOut out{&m, all.createGroup(linkName(name)), {}, {}};
+  out.group.setAttribute("type", type);
+  out.columns.push_back(out.group.createExtendible<double>("time", {}, {kSeriesChunk}));
+  out.columns.back().setAttribute("unit", "s");
+  for (const MeasurementColumn& c : m.columns()) {
+    out.columns.push_back(out.group.createExtendible<double>(linkName(c.name), {}, {kSeriesChunk}));
+    out.columns.back().setAttribute("unit", c.unit);
+  }
+  out.values.resize(out.columns.size());
+  measurements_.push_back(std::move(out));
+}
+
+void ResultWriter::writeSummaries() {
+  for (MeasurementOut& m : measurements_)
+    for (const SummaryValue& v : m.measurement->summary()) {
+      const std::string key = linkName(v.name);
+      m.group.setAttribute(key, v.value);
+      m.group.setAttribute(key + "_unit", v.unit);
+    }
+}
+
 void ResultWriter::write(const Simulation& sim) {
   if (closed_) throw std::runtime_error("result output: " + path_ + " is closed");
+  // Sampled before anything is extended: a measurement that throws leaves
+  // the file as it was.
+  for (MeasurementOut& m : measurements_) {
+    m.values[0] = sim.time();
+    m.measurement->sample(sim, m.values.data() + 1);
+  }
   mapRows(sim);
   const BodyStore& b = sim.bodies;
   const Energies e = sim.energies();
@@ -274,8 +315,10 @@ void ResultWriter::write(const Simulation& sim) {
                                        e.exchanged,
                                        e.total(),
                                        0,
+                                       0,
                                        0};
-  const std::uint64_t counts[3] = {sim.stepIndex(), sim.contactCount(), sim.pairCount()};
+  const std::uint64_t counts[4] = {sim.stepIndex(), sim.contactCount(), sim.pairCount(),
+                                   sim.removedCount()};
 
   const std::uint64_t t = frames_.size();
   try {
@@ -285,6 +328,11 @@ void ResultWriter::write(const Simulation& sim) {
     for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) {
       d->resize(t + 1);
     }
+    for (MeasurementOut& m : measurements_)
+      for (std::size_t k = 0; k < m.columns.size(); ++k) {
+        m.columns[k].resize(t + 1);
+        m.columns[k].writeRows(t, 1, &m.values[k]);
+      }
     for (std::size_t s = 0, c = 0; s < kSeriesCount; ++s) {
       if (kSeries[s].integer) {
         series_[s].writeRows(t, 1, &counts[c++]);
@@ -295,7 +343,8 @@ void ResultWriter::write(const Simulation& sim) {
     const auto vec3 = [&](h5::Dataset& d, const std::vector<Vec3>& field) {
       buf3_.resize(3 * n_);
       for (std::size_t r = 0; r < n_; ++r) {
-        const Vec3& x = field[rowIndex_[r]];
+        const Index k = rowIndex_[r];
+        const Vec3 x = k != kNoIndex ? field[k] : Vec3::Constant(kRemoved);
         buf3_[3 * r] = x.x();
         buf3_[3 * r + 1] = x.y();
         buf3_[3 * r + 2] = x.z();
@@ -307,7 +356,8 @@ void ResultWriter::write(const Simulation& sim) {
     vec3(angularVelocity_, b.w);
     buf4_.resize(4 * n_);
     for (std::size_t r = 0; r < n_; ++r) {
-      const Quat& q = b.q[rowIndex_[r]];
+      const Index k = rowIndex_[r];
+      const Quat q = k != kNoIndex ? b.q[k] : Quat(kRemoved, kRemoved, kRemoved, kRemoved);
       buf4_[4 * r] = q.w(); // Eigen stores x, y, z, w; the file says w first
       buf4_[4 * r + 1] = q.x();
       buf4_[4 * r + 2] = q.y();
@@ -328,6 +378,8 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
     for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) {
       d->resize(frames);
     }
+    for (MeasurementOut& m : measurements_)
+      for (h5::Dataset& d : m.columns) d.resize(frames);
     file_.flush();
   } catch (const std::exception& e) {
     std::cerr << "vedo-sim: " << path_ << ": could not undo a failed write: " << e.what() << "\n";
@@ -348,6 +400,7 @@ void ResultWriter::flush() {
 // Before the file: closing it (H5F_CLOSE_STRONG) would invalidate their ids.
 void ResultWriter::releaseDatasets() {
   series_.clear();
+  measurements_.clear();
   for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) *d = {};
 }
 
@@ -355,6 +408,7 @@ void ResultWriter::close() {
   if (closed_) return;
   std::exception_ptr error;
   try {
+    writeSummaries();
     flush();
   } catch (...) {
     error = std::current_exception();

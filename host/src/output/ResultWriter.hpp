@@ -10,6 +10,7 @@
 
 #include "output/H5File.hpp"
 #include "output/Xdmf.hpp"
+#include "vedo/Measurement.hpp"
 #include "vedo/Types.hpp"
 
 #include <cstdint>
@@ -35,6 +36,10 @@ public:
   ~ResultWriter();
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
+
+  // Sampled at every write() into /measurements/<name>/; their summaries
+  // become attributes of that group at close(). Call before the first write.
+  void addMeasurement(const std::string& name, const std::string& type, vedo::Measurement& m);
 
   void write(const vedo::Simulation& sim); // one output step
   void flush();                            // H5Fflush + rewrite the XDMF sidecar
@@ -64,6 +69,15 @@ private:
   h5::Dataset position_, velocity_, angularVelocity_, orientation_;
   std::vector<XdmfFrame> frames_;
   std::uint64_t xmfFrames_ = ~std::uint64_t(0); // frames in the sidecar on disk
+
+  struct MeasurementOut {
+    vedo::Measurement* measurement;
+    h5::Group group;
+    std::vector<h5::Dataset> columns; // time first, then the measurement's columns
+    std::vector<double> values;
+  };
+  std::vector<MeasurementOut> measurements_;
+  void writeSummaries();
 
   std::vector<Index> rowIndex_;
   std::vector<double> buf3_, buf4_;

@@ -9,6 +9,7 @@
 #include "vedo/Error.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -67,6 +68,24 @@ private:
   Progress& p_;
 };
 
+// "  measurement discharged: mass = 1.2 kg, time_to_fraction = 3.4 s"
+void printMeasurements(const std::vector<NamedMeasurement>& ms) {
+  for (const auto& m : ms) {
+    std::printf("  measurement %s (%s):", m.name.c_str(), m.type.c_str());
+    const char* sep = " ";
+    for (const SummaryValue& v : m.measurement->summary()) {
+      const bool unitless = v.unit.empty() || v.unit == "-";
+      if (std::isnan(v.value))
+        std::printf("%s%s = none", sep, v.name.c_str());
+      else
+        std::printf("%s%s = %.6g%s%s", sep, v.name.c_str(), v.value, unitless ? "" : " ",
+                    unitless ? "" : v.unit.c_str());
+      sep = ", ";
+    }
+    std::printf("\n");
+  }
+}
+
 std::string defaultOutput(const Options& o, const DOWorld& w) {
   if (!o.output.empty()) return o.output;
   if (!w.system.outputFile.empty()) return w.system.outputFile;
@@ -85,6 +104,7 @@ int runCommand(const Options& o) {
   Simulation& sim = *a.simulation;
   const std::string out = defaultOutput(o, world);
   ResultWriter writer(out, sim, loader.describe());
+  for (auto& m : a.measurements) writer.addMeasurement(m.name, m.type, *m.measurement);
   Progress progress(o.quiet                  ? ProgressMode::Never
                     : o.progress == "always" ? ProgressMode::Always
                     : o.progress == "never"  ? ProgressMode::Never
@@ -138,12 +158,23 @@ int runCommand(const Options& o) {
   for (const auto& g : sim.groups)
     std::printf("    %-60s contacts %llu, pairs %zu\n", g.name.c_str(),
                 (unsigned long long)g.contactsNow, g.pairs.size());
+  if (const RelaxReport& r = sim.relaxation(); r.ran)
+    std::printf("  relaxation before the run: %llu steps, largest overlap %.4g -> %.4g of the "
+                "smaller radius (target %.4g%s)\n",
+                (unsigned long long)r.steps, double(r.initialOverlap), double(r.finalOverlap),
+                double(r.target), r.finalOverlap > r.target ? ", not reached" : "");
+  if (sim.hasZone())
+    std::printf("  zone of interest [%g, %g, %g] - [%g, %g, %g]: %llu bodies removed\n",
+                double(sim.zoneLo().x()), double(sim.zoneLo().y()), double(sim.zoneLo().z()),
+                double(sim.zoneHi().x()), double(sim.zoneHi().y()), double(sim.zoneHi().z()),
+                (unsigned long long)sim.removedCount());
   std::printf("  time: contacts %.4f s, motion %.4f s, neighbours %.4f s, output %.4f s\n",
               tm.detectSolve, tm.motion, tm.neighbours, obs.outputSeconds);
   std::printf("  energy: kinetic %.6g J (rotational %.6g J), potential %.6g J, elastic %.6g J, "
               "dissipated %.6g J\n",
               double(e.kineticTranslational), double(e.kineticRotational), double(e.potential),
               double(e.elastic), double(e.dissipated));
+  printMeasurements(a.measurements);
   std::printf("  output: %s\n", out.c_str());
   return interrupted ? kExitInterrupted : kExitOk;
 }
@@ -209,6 +240,7 @@ int pluginsCommand(const Options& o) {
     }
     printFamily(reg.solvers, name, "solver");
     printFamily(reg.mediators, name, "mediator");
+    printFamily(reg.measurements, name, "measurement");
   }
   for (const auto& r : loader.refused())
     std::fprintf(stderr, "vedo-sim: refused plugin: %s\n", r.c_str());

@@ -7,7 +7,8 @@ namespace vedo::host::scenario {
 
 namespace {
 
-const std::vector<std::string> kModelKeys{"shape", "density", "behavior", "group"};
+const std::vector<std::string> kModelKeys{"shape", "density", "density_factor", "behavior",
+                                          "group"};
 
 void readBehavior(Context& c, DOModel& model, const Entry& e) {
   const Entry* law = &e;
@@ -45,6 +46,11 @@ DOModel readModel(Context& c, const Entry& e) {
   if (const Entry* d = m.find("density")) {
     model.density = nonNegative(*d, "kg/m^3");
     model.densityLoc = d->loc;
+  }
+  model.densityFactorLoc = model.loc;
+  if (const Entry* f = m.find("density_factor")) {
+    model.densityFactor = positive(*f, "- (inertia / real mass)");
+    model.densityFactorLoc = f->loc;
   }
   model.behaviorLoc = model.loc;
   if (const Entry* b = m.find("behavior")) readBehavior(c, model, *b);

@@ -4,6 +4,7 @@
 #include "scenario/Sections.hpp"
 #include "vedo/Generators.hpp"
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <unordered_map>
 
@@ -13,7 +14,7 @@ namespace {
 
 const std::vector<std::string> kBodyKeys{"model",       "position", "velocity", "angular_velocity",
                                          "orientation", "axis",     "id"};
-const std::vector<std::string> kGenerators{"lattice", "random_fill", "file"};
+const std::vector<std::string> kGenerators{"lattice", "random_fill", "file", "ring"};
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
@@ -111,9 +112,41 @@ void readLattice(Context& c, const Entry& e) {
   }
 }
 
+// cylinder: {base, axis, radius, height}; cone: {base, axis, radius_base,
+// radius_top, height}. The axis defaults to +z.
+Frustum readFrustum(const Entry& e) {
+  const bool cone = e.key == "cone";
+  const MapView m(
+      e,
+      cone ? std::vector<std::string>{"base", "axis", "radius_base", "radius_top", "height"}
+           : std::vector<std::string>{"base", "axis", "radius", "height"},
+      cone ? "{base: [x, y, z], axis: [x, y, z], radius_base: m, radius_top: m, "
+             "height: m}"
+           : "{base: [x, y, z], axis: [x, y, z], radius: m, height: m}");
+  Frustum f;
+  f.base = vector3(m.require("base", "the centre of the bottom disc [x, y, z] in m"));
+  if (const Entry* a = m.find("axis")) {
+    f.axis = vector3(*a);
+    if (!(f.axis.norm() > 1e-12)) fail(a->loc, a->path + ": a zero vector is no direction");
+  }
+  if (cone) {
+    f.radiusBase = nonNegative(m.require("radius_base", "the radius at the base in m"), "m");
+    const Entry& top = m.require("radius_top", "the radius at the top in m");
+    f.radiusTop = nonNegative(top, "m");
+    if (!(f.radiusBase > 0 || f.radiusTop > 0))
+      fail(top.loc, e.path + ": radius_base and radius_top cannot both be 0");
+  } else {
+    f.radiusBase = f.radiusTop = positive(m.require("radius", "the radius in m"), "m");
+  }
+  f.height = positive(m.require("height", "the length along the axis in m"), "m");
+  return f;
+}
+
 void readRandomFill(Context& c, const Entry& e) {
-  const MapView m(e, {"models", "model", "count", "box", "seed", "min_gap"},
-                  "{model, count, box: {lo, hi}} or {models: [{model, count}, ...], box: ...}");
+  const MapView m(e, {"models", "model", "count", "box", "cylinder", "cone", "seed", "min_gap"},
+                  "{model, count, box: {lo, hi}} or {models: [{model, count}, ...], box: ...}; "
+                  "cylinder: {base, axis, radius, height} or cone: {base, axis, radius_base, "
+                  "radius_top, height} instead of box");
   struct Part {
     std::uint32_t model;
     long long count;
@@ -137,11 +170,29 @@ void readRandomFill(Context& c, const Entry& e) {
   } else {
     part(m);
   }
-  const MapView box(m.require("box", "{lo: [x, y, z], hi: [x, y, z]} in m"), {"lo", "hi"});
-  const Vec3 lo = vector3(box.require("lo", "the lower corner [x, y, z] in m"));
-  const Entry& hiEntry = box.require("hi", "the upper corner [x, y, z] in m");
-  const Vec3 hi = vector3(hiEntry);
-  if (!(hi.array() >= lo.array()).all()) fail(hiEntry.loc, hiEntry.path + ": hi must be >= lo");
+  // The region: exactly one of box, cylinder, cone.
+  const Entry* region = nullptr;
+  for (const char* key : {"box", "cylinder", "cone"})
+    if (const Entry* r = m.find(key)) {
+      if (region)
+        fail(r->keyLoc, e.path + ": give one region ('box', 'cylinder' or 'cone'), not '" +
+                            region->key + "' and '" + r->key + "'");
+      region = r;
+    }
+  if (!region)
+    fail(e.loc, e.path + ": missing the region: 'box: {lo, hi}', 'cylinder: {base, axis, radius, "
+                         "height}' or 'cone: {base, axis, radius_base, radius_top, height}'");
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  Frustum frustum;
+  if (region->key == "box") {
+    const MapView box(*region, {"lo", "hi"}, "{lo: [x, y, z], hi: [x, y, z]} in m");
+    lo = vector3(box.require("lo", "the lower corner [x, y, z] in m"));
+    const Entry& hiEntry = box.require("hi", "the upper corner [x, y, z] in m");
+    hi = vector3(hiEntry);
+    if (!(hi.array() >= lo.array()).all()) fail(hiEntry.loc, hiEntry.path + ": hi must be >= lo");
+  } else {
+    frustum = readFrustum(*region);
+  }
   std::uint64_t seed = c.world.system.seed;
   if (const Entry* s = m.find("seed")) seed = unsigned64(*s);
   Scalar gap = 0;
@@ -154,7 +205,8 @@ void readRandomFill(Context& c, const Entry& e) {
   }
   std::vector<Vec3> centres;
   try {
-    centres = randomFill(lo, hi, radii, seed, gap);
+    centres = region->key == "box" ? randomFill(lo, hi, radii, seed, gap)
+                                   : randomFillFrustum(frustum, radii, seed, gap);
   } catch (const InputError&) {
     throw;
   } catch (const Error& err) {
@@ -169,6 +221,40 @@ void readRandomFill(Context& c, const Entry& e) {
       b.position = centres[k];
       c.world.bodies.push_back(b);
     }
+}
+
+// ring: {model, count, centre, axis, radius, tilt, phase}: plates around an
+// axis (a drum, or tilted, a funnel wall).
+void readRing(Context& c, const Entry& e) {
+  const MapView m(e, {"model", "count", "centre", "axis", "radius", "tilt", "phase"},
+                  "{model, count, centre: [x, y, z], axis: [x, y, z], radius: m, tilt: rad, "
+                  "phase: rad}");
+  const std::uint32_t model = modelRef(c, m.require("model", "the name of a (plate) model"));
+  const int count = int(integer(m.require("count", "how many plates around the axis"), 1, 100000));
+  const Vec3 centre = vector3(m.require("centre", "a point on the axis [x, y, z] in m"));
+  Vec3 axis = Vec3::UnitZ();
+  if (const Entry* a = m.find("axis")) {
+    axis = vector3(*a);
+    if (!(axis.norm() > 1e-12)) fail(a->loc, a->path + ": a zero vector is no direction");
+  }
+  const Scalar radius =
+      positive(m.require("radius", "distance of the plate centres from the axis in m"), "m");
+  Scalar tilt = 0, phase = 0;
+  if (const Entry* t = m.find("tilt")) {
+    tilt = number(*t);
+    if (!(std::abs(tilt) < M_PI / 2))
+      fail(t->loc,
+           t->path + ": tilt must lie in (-pi/2, pi/2) rad (0: walls parallel to the axis)");
+  }
+  if (const Entry* p = m.find("phase")) phase = number(*p);
+  for (const PlatePose& pose : plateRing(centre, axis, radius, count, tilt, phase)) {
+    DOStatus b;
+    b.loc = e.loc;
+    b.model = model;
+    b.position = pose.position;
+    b.orientation = pose.orientation;
+    c.world.bodies.push_back(b);
+  }
 }
 
 std::vector<std::string> readColumns(const Entry& e) {
@@ -233,6 +319,7 @@ void readObject(Context& c, const Entry& item) {
   if (gen->key == "lattice") readLattice(c, *gen);
   if (gen->key == "random_fill") readRandomFill(c, *gen);
   if (gen->key == "file") readFile(c, *gen);
+  if (gen->key == "ring") readRing(c, *gen);
 }
 
 } // namespace

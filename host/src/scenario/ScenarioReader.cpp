@@ -11,8 +11,8 @@ using namespace scenario;
 
 namespace {
 
-const std::vector<std::string> kTopKeys{"vedo",   "plugins", "system",
-                                        "models", "objects", "interactions"};
+const std::vector<std::string> kTopKeys{"vedo",    "plugins",      "system",      "models",
+                                        "objects", "interactions", "measurements"};
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -85,6 +85,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
   readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
   readObjects(c, top.require("objects", "a list of bodies and generators"));
   if (const Entry* i = top.find("interactions")) readInteractions(c, *i);
+  if (const Entry* m = top.find("measurements")) readMeasurements(c, *m);
   return world;
 }
 

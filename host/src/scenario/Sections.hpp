@@ -1,5 +1,6 @@
 // The readers of the scenario's top-level sections, each in its own file.
-// They fill one DOWorld in order: system, models, objects, interactions
+// They fill one DOWorld in order: system, models, objects, interactions,
+// measurements
 // (later sections refer to names the earlier ones define).
 #pragma once
 
@@ -24,5 +25,6 @@ void readSystem(Context& c, const Entry& system);
 void readModels(Context& c, const Entry& models);
 void readObjects(Context& c, const Entry& objects);
 void readInteractions(Context& c, const Entry& interactions);
+void readMeasurements(Context& c, const Entry& measurements);
 
 } // namespace vedo::host::scenario

@@ -72,12 +72,34 @@ void readPeriodic(SystemParameter& s, const Entry& e) {
            "periodic cell: hi must exceed lo along the periodic axis " + std::string(1, "xyz"[k]));
 }
 
+void readZone(SystemParameter& s, const Entry& e) {
+  const MapView m(e, {"lo", "hi"}, "{lo: [x, y, z], hi: [x, y, z]} in m");
+  s.zone = true;
+  s.zoneLoc = e.loc;
+  s.zoneLo = vector3(m.require("lo", "the zone's lower corner [x, y, z] in m"));
+  const Entry& hi = m.require("hi", "the zone's upper corner [x, y, z] in m");
+  s.zoneHi = vector3(hi);
+  if (!(s.zoneHi.array() > s.zoneLo.array()).all())
+    fail(hi.loc, hi.path + ": the zone of interest needs hi > lo on every axis");
+}
+
+void readRelax(SystemParameter& s, const Entry& e) {
+  const MapView m(e, {"steps", "overlap"},
+                  "{steps: at most this many relaxation steps, overlap: stop when the largest "
+                  "overlap / smaller radius is at most this}");
+  s.relaxLoc = e.loc;
+  s.relaxSteps = 10000;
+  if (const Entry* n = m.find("steps"))
+    s.relaxSteps = std::uint64_t(integer(*n, 1, 100000000));
+  if (const Entry* o = m.find("overlap")) s.relaxOverlap = nonNegative(*o, "- (of the radius)");
+}
+
 } // namespace
 
 void readSystem(Context& c, const Entry& e) {
   const MapView m(e,
                   {"dt", "end_time", "output", "fields", "mediator", "skin", "seed",
-                   "max_overlap_ratio", "sort_every", "periodic"},
+                   "max_overlap_ratio", "sort_every", "periodic", "zone", "relax"},
                   "a map {dt: ..., end_time: ..., ...}");
   SystemParameter& s = c.world.system;
   s.loc = e.keyLoc;
@@ -102,6 +124,8 @@ void readSystem(Context& c, const Entry& e) {
   if (const Entry* se = m.find("sort_every"))
     s.sortEvery = int(integer(*se, 0, std::numeric_limits<int>::max()));
   if (const Entry* p = m.find("periodic")) readPeriodic(s, *p);
+  if (const Entry* z = m.find("zone")) readZone(s, *z);
+  if (const Entry* r = m.find("relax")) readRelax(s, *r);
 }
 
 } // namespace vedo::host::scenario

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "vedo/DOWorld.hpp"
+#include "vedo/Measurement.hpp"
 #include "vedo/Registry.hpp"
 #include "vedo/SimMediator.hpp"
 #include "vedo/Simulation.hpp"
@@ -11,9 +12,15 @@
 
 namespace vedo {
 
+struct NamedMeasurement {
+  std::string name, type;
+  std::unique_ptr<Measurement> measurement;
+};
+
 struct Assembly {
   std::unique_ptr<Simulation> simulation;
   std::unique_ptr<SimMediator> mediator;
+  std::vector<NamedMeasurement> measurements; // in scenario order
 };
 
 // Throws InputError naming the scenario location on any invalid input.
@@ -22,8 +29,9 @@ Assembly assemble(const DOWorld& world, const Registry& registry);
 // Only the checks (`vedo-sim check`): every name and parameter, no bodies made.
 void validate(const DOWorld& world, const Registry& registry);
 
-// Registers the kernel's own motion laws (mobile, fixed, prescribed) and the
-// explicit mediator. Called by the host before loading plugins.
+// Registers the kernel's own motion laws (mobile, fixed, prescribed), the
+// explicit mediator and the generic measurements. Called by the host before
+// loading plugins.
 void registerBuiltins(Registry& registry);
 
 } // namespace vedo

@@ -37,7 +37,8 @@ struct BodyStore {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
-  // Reorders every array so that new position k holds old body perm[k].
+  // Reorders every array so that new position k holds old body perm[k]; a
+  // shorter perm keeps only the bodies it lists.
   void permute(const std::vector<Index>& perm);
 };
 

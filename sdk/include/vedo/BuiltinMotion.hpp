@@ -43,6 +43,15 @@ inline Vec3 angularAcceleration(const Quat& q, const Vec3& w, const Vec3& torque
   return q * ab;
 }
 
+// A constant force on every body of a model, N. A law that declares this
+// parameter gets it applied by the kernel: the Assembler folds it, with the
+// fields and the mass scaling, into the model's acceleration that the law
+// receives as MotionContext::fieldAcceleration (no per-body work).
+inline constexpr const char* kExternalForce = "external_force";
+ParamSpec externalForceParam();
+
+// mobile, fixed, prescribed and constrained.
 void registerBuiltinMotion(Registrar& r);
+void registerConstrainedMotion(Registrar& r);
 
 } // namespace vedo

@@ -30,7 +30,14 @@ struct SystemParameter {
   std::array<bool, 3> periodic{false, false, false};
   Vec3 boxLo = Vec3::Zero(), boxHi = Vec3::Zero(); // the periodic cell
   int sortEvery = 1; // Morton re-sort every k-th neighbour rebuild (0: never)
-  SourceLoc loc, dtLoc, endLoc, outputLoc, periodicLoc;
+  // Zone of interest: bodies that leave the box are removed.
+  bool zone = false;
+  Vec3 zoneLo = Vec3::Zero(), zoneHi = Vec3::Zero();
+  // Overlap relaxation before the run: at most relaxSteps steps, until the
+  // largest overlap is at most relaxOverlap x the smaller radius.
+  std::uint64_t relaxSteps = 0; // 0: no relaxation
+  Scalar relaxOverlap = 0.01;
+  SourceLoc loc, dtLoc, endLoc, outputLoc, periodicLoc, zoneLoc, relaxLoc;
 };
 
 struct DOModel {
@@ -38,10 +45,14 @@ struct DOModel {
   std::string shape;
   RawParams shapeParams;
   Scalar density = 0;
+  // Mass scaling: the inertia (mass and moments) is density_factor times the
+  // real one, the fields still pull the real mass, so static loads stay true
+  // while the dynamics slow down by sqrt(density_factor).
+  Scalar densityFactor = 1;
   std::string behavior = "mobile";
   RawParams behaviorParams;
   std::string group;
-  SourceLoc loc, shapeLoc, densityLoc, behaviorLoc, groupLoc;
+  SourceLoc loc, shapeLoc, densityLoc, behaviorLoc, groupLoc, densityFactorLoc;
 };
 
 struct DOStatus {
@@ -70,6 +81,14 @@ struct IactModel {
   SourceLoc loc, solverLoc, paramsLoc, detectorLoc;
 };
 
+// One entry of the scenario's `measurements:` map.
+struct MeasurementSpec {
+  std::string name; // the key: names the output group and the printed line
+  std::string type; // the registered measurement
+  RawParams params;
+  SourceLoc loc, typeLoc;
+};
+
 struct DOWorld {
   std::string file; // scenario path, for messages
   std::string text; // the whole scenario, embedded in the output
@@ -78,6 +97,7 @@ struct DOWorld {
   std::vector<DOModel> models;
   std::vector<DOStatus> bodies;
   std::vector<IactModel> interactions;
+  std::vector<MeasurementSpec> measurements;
   // Group names in order of first use by a model.
   std::vector<std::string> groups() const;
   int modelIndex(const std::string& name) const; // -1 if absent

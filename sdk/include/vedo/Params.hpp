@@ -43,6 +43,7 @@ ParamSpec requiredScalar(std::string name, std::string unit, double min, double 
 ParamSpec vectorParam(std::string name, std::string unit, Vec3 def, std::string description);
 ParamSpec textParam(std::string name, std::string def, std::vector<std::string> choices,
                     std::string description);
+ParamSpec requiredText(std::string name, std::string description); // free text
 
 using ParamSpecs = std::vector<ParamSpec>;
 

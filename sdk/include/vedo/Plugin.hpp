@@ -13,7 +13,8 @@
 #include <cstdio>
 #include <exception>
 
-#define VEDO_PLUGIN_ABI 1u
+// 2: the registry holds measurements.
+#define VEDO_PLUGIN_ABI 2u
 
 #define VEDO_STR2(x) #x
 #define VEDO_STR(x) VEDO_STR2(x)

@@ -8,6 +8,7 @@
 #include "vedo/DiscreteObjectType.hpp"
 #include "vedo/Error.hpp"
 #include "vedo/ImpactSolver.hpp"
+#include "vedo/Measurement.hpp"
 #include "vedo/MotionLaw.hpp"
 #include "vedo/Params.hpp"
 #include <functional>
@@ -64,6 +65,7 @@ struct Registry {
   FactoryList<DetectorFactory> detectors; // keyed by detector name
   FactoryList<Factory<ImpactSolver>> solvers;
   FactoryList<Factory<SimMediator>> mediators;
+  FactoryList<Factory<Measurement>> measurements;
   // Default detector per unordered shape pair.
   std::map<std::string, std::string> detectorForPair;
 
@@ -73,6 +75,7 @@ struct Registry {
   const Factory<ImpactSolver>& solver(const std::string& n, const SourceLoc& at) const;
   const Factory<SimMediator>& mediator(const std::string& n, const SourceLoc& at) const;
   const DetectorFactory& detector(const std::string& n, const SourceLoc& at) const;
+  const Factory<Measurement>& measurement(const std::string& n, const SourceLoc& at) const;
   const DetectorFactory* detectorFor(const std::string& shapeA, const std::string& shapeB) const;
 };
 
@@ -87,6 +90,7 @@ public:
   void addDetector(DetectorFactory f);
   void addSolver(Factory<ImpactSolver> f);
   void addMediator(Factory<SimMediator> f);
+  void addMeasurement(Factory<Measurement> f);
   const std::string& plugin() const { return plugin_; }
   std::vector<std::string> registered() const { return names_; }
 

@@ -35,6 +35,20 @@ struct MotionKind { // one per DOModel
   std::string law;
   std::unique_ptr<MotionLaw> motion;
   std::vector<Index> bodies; // current indices of the model's bodies
+  // The model's bodies feel fieldScale x (the fields) + ownAcceleration, one
+  // constant per model resolved at assembly: fieldScale = 1 / density_factor
+  // (the fields pull the unscaled mass), ownAcceleration = the external
+  // force / the (scaled) mass. Handed to the law as fieldAcceleration.
+  Scalar fieldScale = 1;
+  Vec3 ownAcceleration = Vec3::Zero();
+};
+
+// What the overlap relaxation before the run did (Simulation::relax).
+struct RelaxReport {
+  bool ran = false;
+  std::uint64_t steps = 0;
+  Scalar initialOverlap = 0, finalOverlap = 0; // largest overlap / smaller radius
+  Scalar target = 0;
 };
 
 struct StepTimers { // seconds, accumulated
@@ -97,6 +111,27 @@ public:
 
   // Rebuilds neighbour lists now (or only if bodies moved far enough).
   void refreshNeighbours(bool force);
+
+  // Zone of interest (ZoneOfInterest.cpp): bodies that respond to forces
+  // and whose centre leaves the box [lo, hi] are removed at the next
+  // neighbour rebuild, with their pairs, bonds and contact history.
+  void setZone(const Vec3& lo, const Vec3& hi);
+  bool hasZone() const { return zone_; }
+  const Vec3& zoneLo() const { return zoneLo_; }
+  const Vec3& zoneHi() const { return zoneHi_; }
+  std::uint64_t removedCount() const { return removed_; }
+  // Keeps only the bodies at the listed indices (in that order); the id map,
+  // the models' body lists and the bonds follow. Pair lists are rebuilt by the
+  // caller (refreshNeighbours).
+  void keepBodies(const std::vector<Index>& keep);
+
+  // Overlap relaxation before the run (Relaxation.cpp): steepest-descent
+  // steps on the contact forces alone (no fields, velocities projected on the
+  // force and capped, no rotation) until the largest overlap is at most
+  // `target` x the smaller radius or `maxSteps` are spent; then the bodies
+  // get their initial velocities back and contacts start afresh at t = 0.
+  const RelaxReport& relax(std::uint64_t maxSteps, Scalar target);
+  const RelaxReport& relaxation() const { return relax_; }
   const BroadPhase& broadPhase() const { return broad_; }
 
 private:
@@ -105,6 +140,7 @@ private:
   void round(bool fusedStart);
   void checkHealth();
   void rebuildIdMap();
+  std::size_t removeOutsideZone();
 
   BroadPhase broad_;
   Scalar t_ = 0, dt_ = 0;
@@ -117,6 +153,10 @@ private:
   Index worstI_ = kNoIndex, worstJ_ = kNoIndex;
   std::vector<Index> idToIndex_;
   StepTimers timers_;
+  bool zone_ = false;
+  Vec3 zoneLo_ = Vec3::Zero(), zoneHi_ = Vec3::Zero();
+  std::uint64_t removed_ = 0;
+  RelaxReport relax_;
   struct ThreadScratch;
   std::vector<std::unique_ptr<ThreadScratch>> scratch_;
 };

@@ -1,0 +1,48 @@
+// A quantity sampled from the running simulation at every output step (the
+// paper's analyses: discharged mass, blocking ratio, sediment fraction, ...).
+// Measurements are registered by name like every other product, so an
+// analysis a scenario needs is a plugin, not a post-processing script; the
+// host stores each column under /measurements/<name>/ and prints the summary.
+#pragma once
+
+#include "vedo/Error.hpp"
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vedo {
+
+class Simulation;
+
+struct MeasurementColumn {
+  std::string name, unit;
+};
+
+struct SummaryValue {
+  std::string name;
+  double value = 0;
+  std::string unit;
+};
+
+class Measurement {
+public:
+  virtual ~Measurement() = default;
+  // Once, after assembly and before the first sample: resolve group or model
+  // names (groupIndex/modelIndex below throw InputError at `at`).
+  virtual void bind(const Simulation& sim, const SourceLoc& at) {
+    (void)sim;
+    (void)at;
+  }
+  virtual std::vector<MeasurementColumn> columns() const = 0;
+  // One value per column into values[0 .. columns().size()), at every output.
+  virtual void sample(const Simulation& sim, double* values) = 0;
+  // Derived figures from what sample() has seen (e.g. a discharge time), for
+  // the end-of-run printout and the result file.
+  virtual std::vector<SummaryValue> summary() const { return {}; }
+};
+
+// Index of a group / model by name; InputError at `at` listing the names otherwise.
+std::uint32_t groupIndex(const Simulation& sim, const std::string& name, const SourceLoc& at);
+std::uint32_t modelIndex(const Simulation& sim, const std::string& name, const SourceLoc& at);
+
+} // namespace vedo

@@ -1,0 +1,11 @@
+#include "measurements/Measurements.hpp"
+
+namespace vedo {
+
+void registerBuiltinMeasurements(Registrar& r) {
+  measurements::registerPlanePassage(r);
+  measurements::registerExtent(r);
+  measurements::registerGranularTemperature(r);
+}
+
+} // namespace vedo

@@ -1,0 +1,25 @@
+#include "vedo/Measurement.hpp"
+#include "vedo/Simulation.hpp"
+
+#include <algorithm>
+
+namespace vedo {
+
+namespace {
+std::uint32_t find(const std::vector<std::string>& names, const std::string& name,
+                   const SourceLoc& at, const char* what) {
+  auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return std::uint32_t(it - names.begin());
+  throw InputError(at, std::string("unknown ") + what + " '" + name + "'; " + suggest(name, names));
+}
+} // namespace
+
+std::uint32_t groupIndex(const Simulation& sim, const std::string& name, const SourceLoc& at) {
+  return find(sim.groupNames, name, at, "group");
+}
+
+std::uint32_t modelIndex(const Simulation& sim, const std::string& name, const SourceLoc& at) {
+  return find(sim.modelNames, name, at, "model");
+}
+
+} // namespace vedo

@@ -1,0 +1,148 @@
+// The kernel's generic measurements against closed forms: free fall through a
+// plane (first passage time), the reach of a group along an axis, and the
+// granular temperature of bodies with known velocities.
+#include "Harness.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
+
+using namespace vedo;
+
+namespace {
+
+// Three free spheres at rest at heights 0.1, 0.2, 0.4 m over z = 0, falling
+// under g (no interactions), sampled every `every` seconds.
+std::string fallingColumn(double every, const std::string& measurements) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "vedo: 1\nplugins: [spheres]\n"
+    << "system: {dt: 1.0e-4, end_time: 0.4, output: {every: " << every
+    << "}, fields: [{type: gravity, g: [0, 0, -9.81]}]}\n"
+    << "models:\n  bead: {shape: sphere, radius: 0.01, density: 1000, group: beads}\n"
+    << "  other: {shape: sphere, radius: 0.02, density: 1000, group: others}\n"
+    << "objects:\n"
+    << "  - {model: bead, position: [0, 0, 0.1]}\n"
+    << "  - {model: bead, position: [1, 0, 0.2], velocity: [2, 0, 0]}\n"
+    << "  - {model: bead, position: [2, 0, 0.4], velocity: [-2, 0, 0]}\n"
+    << "  - {model: other, position: [5, 0, -1]}\n"
+    << "measurements:\n"
+    << measurements;
+  return y.str();
+}
+
+void sampleAll(Assembly& a, std::vector<std::vector<double>>& out) {
+  out.clear();
+  for (auto& m : a.measurements) {
+    out.emplace_back(m.measurement->columns().size());
+    m.measurement->sample(*a.simulation, out.back().data());
+  }
+}
+
+double summaryValue(const Measurement& m, const std::string& name) {
+  for (const auto& v : m.summary())
+    if (v.name == name) return v.value;
+  FAIL("no summary value " << name);
+  return 0;
+}
+
+} // namespace
+
+TEST_CASE("plane-passage: count, mass and first passage time of falling bodies") {
+  const double every = 1.0e-3, g = 9.81;
+  Assembly a = test::harness().assemble(fallingColumn(
+      every, "  below: {type: plane-passage, group: beads, point: [0, 0, 0], normal: [0, 0, -1], "
+             "fraction: 0.6}\n"));
+  Simulation& s = *a.simulation;
+  REQUIRE(a.measurements.size() == 1);
+  Measurement& m = *a.measurements[0].measurement;
+  REQUIRE(m.columns().size() == 3);
+  const double mBead = 4.0 / 3.0 * M_PI * 1e-6 * 1000;
+  std::vector<std::vector<double>> v;
+  const auto outEvery = s.outputInterval();
+  while (s.stepIndex() < s.totalSteps()) {
+    s.advance(outEvery);
+    sampleAll(a, v);
+    // Bodies beyond the plane at this time, from z(t) = z0 - g t^2 / 2
+    // (velocity Verlet is exact for a constant force).
+    const double t = s.time(), drop = 0.5 * g * t * t;
+    const double expected = (0.1 - drop < 0) + (0.2 - drop < 0) + (0.4 - drop < 0);
+    CHECK(v[0][0] == expected);
+    CHECK(v[0][1] == Approx(expected * mBead).epsilon(1e-12));
+    CHECK(v[0][2] == Approx(expected / 3).epsilon(1e-12));
+  }
+  // Two of three (2/3 >= 0.6) have passed once the 0.2 m body crosses:
+  // at sqrt(2 * 0.2 / g), seen at the first output at or after it.
+  const double tCross = std::sqrt(2 * 0.2 / g);
+  const double reached = summaryValue(m, "time_to_fraction");
+  CHECK(reached >= tCross);
+  CHECK(reached < tCross + every + 1e-12);
+}
+
+TEST_CASE("plane-passage: a fraction never reached is reported as NaN") {
+  Assembly a = test::harness().assemble(fallingColumn(
+      1e-2,
+      "  below: {type: plane-passage, group: beads, point: [0, 0, -10], normal: [0, 0, -1]}\n"));
+  std::vector<std::vector<double>> v;
+  a.simulation->advance(100);
+  sampleAll(a, v);
+  CHECK(v[0][0] == 0);
+  CHECK(std::isnan(summaryValue(*a.measurements[0].measurement, "time_to_fraction")));
+}
+
+TEST_CASE("extent: the reach of a group along a direction, in a region") {
+  Assembly a = test::harness().assemble(fallingColumn(
+      1e-2, "  top: {type: extent, group: beads, direction: [0, 0, 1]}\n"
+            "  front: {type: extent, group: beads, direction: [1, 0, 0], region_lo: [0.5, -1, -1], "
+            "region_hi: [10, 1, 1]}\n"
+            "  empty: {type: extent, group: beads, region_lo: [100, 100, 100], region_hi: [101, "
+            "101, 101]}\n"));
+  Simulation& s = *a.simulation;
+  std::vector<std::vector<double>> v;
+  sampleAll(a, v);
+  CHECK(v[0][0] == Approx(0.41)); // highest bead's top
+  CHECK(v[0][1] == Approx(0.09)); // lowest bead's bottom
+  CHECK(v[0][2] == 3);
+  CHECK(v[1][0] == Approx(2.01)); // the region excludes the bead at x = 0
+  CHECK(v[1][1] == Approx(0.99));
+  CHECK(v[1][2] == 2);
+  CHECK(std::isnan(v[2][0]));
+  CHECK(v[2][2] == 0);
+  s.advance(1000); // 0.1 s: the beads at x = 1 and 2 move to 1.2 and 1.8
+  sampleAll(a, v);
+  CHECK(v[1][0] == Approx(1.8 + 0.01).epsilon(1e-9));
+  CHECK(v[1][1] == Approx(1.2 - 0.01).epsilon(1e-9));
+}
+
+TEST_CASE("granular-temperature: fluctuation about the mean velocity") {
+  Assembly a = test::harness().assemble(
+      fallingColumn(1e-2, "  t: {type: granular-temperature, group: beads}\n"));
+  std::vector<std::vector<double>> v;
+  sampleAll(a, v);
+  // vx = 0, 2, -2: mean 0, <|v|^2> = 8/3, T = 8/9; mean speed 4/3.
+  CHECK(v[0][0] == Approx(8.0 / 9.0).epsilon(1e-12));
+  CHECK(v[0][1] == Approx(4.0 / 3.0).epsilon(1e-12));
+  CHECK(v[0][2] == 3);
+}
+
+TEST_CASE("measurements: unknown type, group and parameter are input errors with locations") {
+  auto& h = test::harness();
+  const auto message = [&](const std::string& m) {
+    try {
+      h.assemble(fallingColumn(1e-2, m));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(message("  x: {type: plane-pasage, group: beads}\n"),
+             Catch::Contains("test.yaml:13") && Catch::Contains("did you mean 'plane-passage'"));
+  CHECK_THAT(message("  x: {type: extent, group: bead}\n"),
+             Catch::Contains("test.yaml:13") && Catch::Contains("unknown group 'bead'") &&
+                 Catch::Contains("beads"));
+  CHECK_THAT(message("  x: {type: extent, group: beads, directon: [0, 0, 1]}\n"),
+             Catch::Contains("test.yaml:13") && Catch::Contains("directon"));
+  CHECK_THAT(message("  x: {type: plane-passage, group: beads, fraction: 2}\n"),
+             Catch::Contains("test.yaml:13") && Catch::Contains("fraction"));
+  CHECK_THAT(message("  x: {type: extent}\n"), Catch::Contains("group"));
+}
