@@ -1,0 +1,13 @@
+# Capsules: the "capsule" shape (a cylinder with hemispherical ends) and its
+# sphere-capsule and capsule-capsule detectors.
+vedo_add_plugin(capsules ENTRY src/Plugin.cpp
+  SOURCES
+    src/Capsule.cpp
+    src/SphereCapsuleDetector.cpp
+    src/CapsuleCapsuleDetector.cpp
+    src/Registration.cpp)
+vedo_plugin_tests(capsules)
+# The resting tests run whole scenarios with spheres and the contact laws.
+if(TARGET test-plugin-capsules)
+  add_dependencies(test-plugin-capsules spheres contact-laws walls)
+endif()

@@ -1,0 +1,41 @@
+// What the capsules plugin registers, through the Registrar the host uses, and
+// that the built library loads through the host's loader.
+#include "Registration.hpp"
+#include "plugins/PluginLoader.hpp"
+#include <catch2/catch.hpp>
+
+using namespace vedo;
+
+TEST_CASE("capsules plugin registers the capsule shape and its two detectors", "[capsules]") {
+  Registry registry;
+  Registrar r(registry, "capsules");
+  capsules::registerAll(r);
+  const auto* f = registry.shapes.find("capsule");
+  REQUIRE(f != nullptr);
+  CHECK(f->plugin == "capsules");
+  CHECK(f->make(Params()) != nullptr);
+  for (const ParamSpec& s : f->params) CHECK(!s.unit.empty());
+  for (const char* other : {"sphere", "capsule"}) {
+    INFO(other);
+    const DetectorFactory* d = registry.detectorFor(other, "capsule");
+    REQUIRE(d != nullptr);
+    CHECK(d->name == std::string(other) + "-capsule");
+    CHECK(d->shapeA == other);
+    CHECK(d->shapeB == "capsule");
+    REQUIRE(d->make(Params()) != nullptr);
+    CHECK(registry.detectorFor("capsule", other) == d); // unordered pair
+  }
+  CHECK(r.registered().size() == 3);
+}
+
+TEST_CASE("the built capsules plugin loads through the host", "[capsules]") {
+  vedo::Registry registry;
+  vedo::host::PluginLoader loader(registry);
+  loader.addSearchDir(VEDO_BUILD_PLUGIN_DIR);
+  const vedo::host::LoadedPlugin& p = loader.load("capsules", vedo::SourceLoc{});
+  CHECK(p.name == "capsules");
+  CHECK(p.version == "1.0.0");
+  CHECK(registry.shapes.find("capsule") != nullptr);
+  CHECK(registry.detectorFor("sphere", "capsule") != nullptr);
+  CHECK(registry.detectorFor("capsule", "capsule") != nullptr);
+}
