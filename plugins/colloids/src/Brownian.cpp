@@ -2,7 +2,6 @@
 #include "MediumParams.hpp"
 #include "Physics.hpp"
 #include "vedo/BuiltinMotion.hpp"
-#include "vedo/Random.hpp"
 
 #include <cmath>
 
@@ -31,15 +30,12 @@ Scalar Brownian::kickDrift(const MotionContext& c, BodyStore& b, const Index* id
     const Scalar m = b.mass[i], a = b.radius[i];
     const Scalar mf = rhoFluid_ * 4.0 / 3.0 * kPi * a * a * a;
     std::uint64_t st = hashKeys(c.seed ^ kStream, b.id[i], c.step);
-    double z[6];
-    normalPair(st, z[0], z[1]);
-    normalPair(st, z[2], z[3]);
-    normalPair(st, z[4], z[5]);
+    Vec3 nt, nr;
+    plane_.thermal(st, nt, nr);
 
     const Scalar zeta = 6 * kPi * mu_ * a;
     const Vec3 drift = plane_.inPlane(b.f[i] + (m - mf) * g) / zeta;
-    const Vec3 dx =
-        drift * dt + plane_.inPlane(std::sqrt(2 * kT_ * dt / zeta) * Vec3(z[0], z[1], z[2]));
+    const Vec3 dx = drift * dt + plane_.inPlane(std::sqrt(2 * kT_ * dt / zeta) * nt);
     // The medium takes all the work the forces do (overdamped): bath work =
     // change of kinetic energy minus the work of contact and field forces.
     work += 0.5 * m * (drift.squaredNorm() - b.v[i].squaredNorm()) - (b.f[i] + m * g).dot(dx);
@@ -50,8 +46,7 @@ Scalar Brownian::kickDrift(const MotionContext& c, BodyStore& b, const Index* id
     if (b.invInertia[i].x() == 0 || I <= 0) continue;
     const Scalar zr = 8 * kPi * mu_ * a * a * a;
     const Vec3 spin = plane_.aboutNormal(b.t[i]) / zr;
-    const Vec3 turn =
-        spin * dt + plane_.aboutNormal(std::sqrt(2 * kT_ * dt / zr) * Vec3(z[3], z[4], z[5]));
+    const Vec3 turn = spin * dt + plane_.aboutNormal(std::sqrt(2 * kT_ * dt / zr) * nr);
     work += 0.5 * I * (spin.squaredNorm() - b.w[i].squaredNorm()) - b.t[i].dot(turn);
     b.q[i] = integrateRotation(b.q[i], turn / dt, dt);
     b.w[i] = spin;

@@ -55,26 +55,49 @@ DlvoJkr::DlvoJkr(const Params& p)
                                          " m)");
 }
 
+void DlvoJkr::dlvo(Scalar h, Scalar R1, Scalar R2, Scalar& force, Scalar& energy) const {
+  Scalar fv, uv, fe, ue;
+  dlvo::vdw(h, R1, R2, A_, fv, uv);
+  dlvo::edlEqual(h, R1 * R2 / (R1 + R2), psi_, kappa_, eps_, fe, ue);
+  force = fv + fe;
+  energy = uv + ue;
+}
+
 Scalar DlvoJkr::dlvoForce(Scalar h, Scalar R1, Scalar R2) const {
-  return dlvo::vdwForce(h, R1, R2, A_) +
-         dlvo::edlForce(h, R1 * R2 / (R1 + R2), psi_, psi_, kappa_, eps_);
+  Scalar f, u;
+  dlvo(h, R1, R2, f, u);
+  return f;
 }
 
 Scalar DlvoJkr::dlvoEnergy(Scalar h, Scalar R1, Scalar R2) const {
-  return dlvo::vdwEnergy(h, R1, R2, A_) +
-         dlvo::edlEnergy(h, R1 * R2 / (R1 + R2), psi_, psi_, kappa_, eps_);
+  Scalar f, u;
+  dlvo(h, R1, R2, f, u);
+  return u;
+}
+
+void DlvoJkr::onCreate(const InteractionContext& ctx, const Contact& c, Scalar* state) const {
+  const Scalar* radius = ctx.bodies->radius.data();
+  dlvo(range_, radius[c.i], radius[c.j], state[1], state[2]);
 }
 
 DlvoJkr::Eval DlvoJkr::evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact) const {
+  Scalar fr, ur;
+  dlvo(range_, R1, R2, fr, ur);
+  return evaluate(delta, R1, R2, inContact, fr, ur);
+}
+
+DlvoJkr::Eval DlvoJkr::evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact, Scalar fr,
+                                Scalar ur) const {
   Eval e;
   const Scalar h = -delta;
   if (inContact == 0 && h >= range_) return e;
   const Scalar Rs = R1 * R2 / (R1 + R2);
   // Shifted DLVO: F - F(range), U - U(range) + (h - range) F(range).
-  const Scalar fr = dlvoForce(range_, R1, R2), ur = dlvoEnergy(range_, R1, R2);
   auto shifted = [&](Scalar g, Scalar& u) {
-    u = dlvoEnergy(g, R1, R2) - ur + (g - range_) * fr;
-    return dlvoForce(g, R1, R2) - fr;
+    Scalar f;
+    dlvo(g, R1, R2, f, u);
+    u += (g - range_) * fr - ur;
+    return f - fr;
   };
   if (inContact == 0 && h >= hc_) {
     e.force = shifted(h, e.energy);
@@ -113,15 +136,16 @@ void DlvoJkr::solve(const InteractionContext& ctx, Contact* contacts, std::size_
   std::uint64_t active = 0;
   for (std::size_t k = 0; k < n; ++k) {
     Contact& c = contacts[k];
-    Scalar& flag = state[c.slot];
+    Scalar* st = state + std::size_t(c.slot) * 3;
+    Scalar& flag = st[0];
     const Scalar before = flag;
     const Scalar R1 = radius[c.i], R2 = radius[c.j];
-    Eval e = evaluate(c.overlap, R1, R2, flag);
+    Eval e = evaluate(c.overlap, R1, R2, flag, st[1], st[2]);
     if (before != 0 && flag == 0) {
       // Neck broke: the energy stored in the neck beyond the bridge's is lost.
       Scalar reattach = 1;
       const Jkr jkr(eStar_, W_, R1 * R2 / (R1 + R2));
-      const Eval neck = evaluate(jkr.minOverlap() * (1 - 1e-12), R1, R2, reattach);
+      const Eval neck = evaluate(jkr.minOverlap() * (1 - 1e-12), R1, R2, reattach, st[1], st[2]);
       dissipated += neck.energy - e.energy;
     }
     Scalar fn = e.force;

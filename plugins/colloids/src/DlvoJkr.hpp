@@ -28,9 +28,13 @@ public:
   explicit DlvoJkr(const Params& p);
   static ParamSpecs specs();
 
-  // One flag per contact: 1 while the JKR contact (and its neck) exists.
-  unsigned stateSize() const override { return 1; }
+  // Per contact: [0] 1 while the JKR contact (and its neck) exists; [1], [2]
+  // the DLVO force and energy at the range for this pair's radii, which shift
+  // the law to vanish there (computed once in onCreate: they cost as much as
+  // the law itself and depend only on the radii).
+  unsigned stateSize() const override { return 3; }
   Scalar maxGap() const override { return range_; }
+  void onCreate(const InteractionContext& ctx, const Contact& c, Scalar* state) const override;
   void solve(const InteractionContext& ctx, Contact* contacts, std::size_t n, Scalar* state,
              SolveTotals& totals) const override;
 
@@ -41,10 +45,14 @@ public:
   };
   // The undamped law at overlap delta (negative: gap); updates the contact flag.
   Eval evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact) const;
+  // The same with the shift (DLVO force fr and energy ur at the range) given.
+  Eval evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact, Scalar fr, Scalar ur) const;
 
   // Unshifted DLVO force and energy (van der Waals + double layer) at gap h.
   Scalar dlvoForce(Scalar h, Scalar R1, Scalar R2) const;
   Scalar dlvoEnergy(Scalar h, Scalar R1, Scalar R2) const;
+  // Both at once (shared exponential and geometry).
+  void dlvo(Scalar h, Scalar R1, Scalar R2, Scalar& force, Scalar& energy) const;
   Scalar debyeLength() const { return 1 / kappa_; }
   Scalar effectiveYoung() const { return eStar_; }
   Scalar cutoffGap() const { return hc_; }

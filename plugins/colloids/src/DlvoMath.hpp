@@ -35,6 +35,15 @@ inline double vdwForce(double h, double R1, double R2, double A) {
   return -32.0 / 3.0 * A * R1R2 * R1R2 * R1R2 * r / (P * P * Q * Q);
 }
 
+// Force and energy together (the solver's hot path): one logarithm.
+inline void vdw(double h, double R1, double R2, double A, double& force, double& energy) {
+  const double s = R1 + R2, d = R1 - R2, r = s + h;
+  const double P = h * (r + s), Q = r * r - d * d;
+  const double R1R2 = R1 * R2;
+  energy = -A / 6 * (2 * R1R2 / P + 2 * R1R2 / Q + std::log(P / Q));
+  force = -32.0 / 3.0 * A * R1R2 * R1R2 * R1R2 * r / (P * P * Q * Q);
+}
+
 // Electric double layer at constant surface potential, linear superposition
 // of Hogg, Healy and Fuerstenau (Trans. Faraday Soc. 62 (1966) 1638), in the
 // Derjaguin approximation with R* = R1R2/(R1+R2), eps = eps0 epsr, E = e^-kh:
@@ -53,6 +62,17 @@ inline double edlForce(double h, double Rstar, double psi1, double psi2, double 
   const double E = std::exp(-kappa * h);
   return 2 * kPi * eps * kappa * Rstar * E / (1 - E * E) *
          (2 * psi1 * psi2 - (psi1 * psi1 + psi2 * psi2) * E);
+}
+
+// Equal potentials psi1 = psi2 = psi (the solver's case): the two logarithms
+// above combine to U = 4 pi eps R* psi^2 ln(1 + E), F = kappa E/(1+E) of the
+// same prefactor; force and energy from one exponential and one log1p.
+inline void edlEqual(double h, double Rstar, double psi, double kappa, double eps, double& force,
+                     double& energy) {
+  const double E = std::exp(-kappa * h);
+  const double c = 4 * kPi * eps * Rstar * psi * psi;
+  energy = c * std::log1p(E);
+  force = c * kappa * E / (1 + E);
 }
 
 } // namespace vedo::colloids::dlvo

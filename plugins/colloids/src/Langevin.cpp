@@ -2,7 +2,6 @@
 #include "MediumParams.hpp"
 #include "Physics.hpp"
 #include "vedo/BuiltinMotion.hpp"
-#include "vedo/Random.hpp"
 
 #include <cmath>
 
@@ -35,17 +34,15 @@ Scalar Langevin::kickDrift(const MotionContext& c, BodyStore& b, const Index* id
 
     // Independent of thread count and body order: keyed by (seed, id, step).
     std::uint64_t st = hashKeys(c.seed ^ kStream, b.id[i], c.step);
-    double z[6];
-    normalPair(st, z[0], z[1]);
-    normalPair(st, z[2], z[3]);
-    normalPair(st, z[4], z[5]);
+    Vec3 nt, nr;
+    plane_.thermal(st, nt, nr);
 
     // Translation. GJF: b = 1/(1 + zeta dt/2m), a = (1 - zeta dt/2m) b; the
     // random impulse beta has variance 2 zeta kT dt per component.
     const Scalar zeta = 6 * kPi * mu_ * a;
     const Scalar gb = 1 / (1 + zeta * dt / (2 * m)), ga = (1 - zeta * dt / (2 * m)) * gb;
     const Scalar sb = std::sqrt(gb);
-    const Vec3 beta = plane_.inPlane(std::sqrt(2 * zeta * kT_ * dt) * Vec3(z[0], z[1], z[2]));
+    const Vec3 beta = plane_.inPlane(std::sqrt(2 * zeta * kT_ * dt) * nt);
     const Vec3 v1 = plane_.inPlane(b.v[i]) + fk * (h / m); // plain half kick
     const Vec3 u = sb * (v1 + beta / (2 * m));             // GJF half-step velocity
     const Vec3 dx = sb * dt * u;
@@ -68,7 +65,7 @@ Scalar Langevin::kickDrift(const MotionContext& c, BodyStore& b, const Index* id
     const Scalar zr = 8 * kPi * mu_ * a * a * a;
     const Scalar rb = 1 / (1 + zr * dt / (2 * I)), ra = (1 - zr * dt / (2 * I)) * rb;
     const Scalar srb = std::sqrt(rb);
-    const Vec3 betaR = plane_.aboutNormal(std::sqrt(2 * zr * kT_ * dt) * Vec3(z[3], z[4], z[5]));
+    const Vec3 betaR = plane_.aboutNormal(std::sqrt(2 * zr * kT_ * dt) * nr);
     const Vec3 w1 = plane_.aboutNormal(b.w[i]) + plane_.aboutNormal(b.t[i]) * (h / I);
     const Vec3 uw = srb * (w1 + betaR / (2 * I));
     b.q[i] = integrateRotation(b.q[i], srb * uw, dt);

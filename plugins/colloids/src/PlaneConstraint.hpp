@@ -4,6 +4,7 @@
 // only rotation that keeps a sphere's motion in the plane meaningful.
 #pragma once
 
+#include "Normals.hpp"
 #include "vedo/Error.hpp"
 #include "vedo/Types.hpp"
 #include <string>
@@ -36,6 +37,25 @@ public:
     Vec3 out = Vec3::Zero();
     out[normal_] = w[normal_];
     return out;
+  }
+
+  // Unit normal deviates for one body's step: zt for translation, zr for
+  // rotation. Confined, only the three that survive the projections are
+  // drawn (two in-plane, one about the normal), half the work of six.
+  void thermal(std::uint64_t& state, Vec3& zt, Vec3& zr) const {
+    double z[6];
+    if (normal_ < 0) {
+      normals(state, z, 6);
+      zt = Vec3(z[0], z[1], z[2]);
+      zr = Vec3(z[3], z[4], z[5]);
+      return;
+    }
+    normals(state, z, 3);
+    zt.setZero();
+    zr.setZero();
+    zt[(normal_ + 1) % 3] = z[0];
+    zt[(normal_ + 2) % 3] = z[1];
+    zr[normal_] = z[2];
   }
 
 private:

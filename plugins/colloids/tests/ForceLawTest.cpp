@@ -52,6 +52,17 @@ TEST_CASE("double-layer force matches its closed form and -dU/dh", "[dlvo]") {
   }
 }
 
+TEST_CASE("equal-potential double layer: the solver's one-log form equals the HHF form", "[dlvo]") {
+  const double kappa = 1 / 9.6e-9, eps = 78.5 * 8.8541878128e-12, Rs = 1e-7;
+  for (double psi : {0.056, 0.004})
+    for (double h : {4e-9, 1e-8, 3e-8, 6e-8}) {
+      double f = 0, u = 0;
+      dlvo::edlEqual(h, Rs, psi, kappa, eps, f, u);
+      CHECK(f == Approx(dlvo::edlForce(h, Rs, psi, psi, kappa, eps)).epsilon(1e-12));
+      CHECK(u == Approx(dlvo::edlEnergy(h, Rs, psi, psi, kappa, eps)).epsilon(1e-10));
+    }
+}
+
 TEST_CASE("Debye length of a 1:1 electrolyte", "[dlvo]") {
   // 1 mM at 298.15 K in water (epsr 78.5): 9.62 nm, the textbook 0.304 nm/sqrt(I).
   CHECK(dlvo::debyeLength(1e-3, 298.15, 78.5) == Approx(9.62e-9).epsilon(2e-3));

@@ -3,6 +3,7 @@
 // under 3000 g, and the bath work closes the energy balance. Each statistical
 // check allows 3 standard errors of the estimate.
 #include "ColloidTestKit.hpp"
+#include "Normals.hpp"
 #include "Physics.hpp"
 
 #include <catch2/catch.hpp>
@@ -140,4 +141,24 @@ TEST_CASE("langevin: a run is reproducible and depends on the seed", "[langevin]
   std::string other = y;
   other.replace(other.find("seed: 7"), 7, "seed: 8");
   CHECK(run(other) != run(y));
+}
+
+TEST_CASE("polar-method normals: mean 0, variance 1, fourth moment 3", "[langevin]") {
+  std::vector<double> z1, z2, z4;
+  for (std::uint64_t k = 0; k < 200000; ++k) {
+    std::uint64_t st = hashKeys(11, k, 3);
+    double z[3];
+    colloids::normals(st, z, 3);
+    for (double v : z) {
+      z1.push_back(v);
+      z2.push_back(v * v);
+      z4.push_back(v * v * v * v);
+    }
+  }
+  const auto m1 = coltest::stats(z1), m2 = coltest::stats(z2), m4 = coltest::stats(z4);
+  INFO("mean " << m1.mean << " +- " << m1.se << ", <z^2> " << m2.mean << " +- " << m2.se
+               << ", <z^4> " << m4.mean << " +- " << m4.se);
+  CHECK(std::abs(m1.mean) < 3 * m1.se);
+  CHECK(std::abs(m2.mean - 1) < 3 * m2.se);
+  CHECK(std::abs(m4.mean - 3) < 3 * m4.se);
 }
