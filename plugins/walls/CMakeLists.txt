@@ -1,11 +1,20 @@
-# Walls: large bodies (plate, plane, cylinder) and their sphere detectors.
+# Walls: large bodies (plate, plane, cylinder, rounded plate, plate with a
+# hole) and their sphere detectors.
 vedo_add_plugin(walls ENTRY src/Plugin.cpp
   SOURCES
     src/Plate.cpp
     src/Plane.cpp
     src/Cylinder.cpp
+    src/RoundedPlate.cpp
+    src/PlateWithHole.cpp
     src/SpherePlateDetector.cpp
     src/SpherePlaneDetector.cpp
     src/SphereCylinderDetector.cpp
+    src/SphereRoundedPlateDetector.cpp
+    src/SpherePlateWithHoleDetector.cpp
     src/Registration.cpp)
 vedo_plugin_tests(walls)
+# The resting tests run whole scenarios with spheres and the contact laws.
+if(TARGET test-plugin-walls)
+  add_dependencies(test-plugin-walls spheres contact-laws)
+endif()

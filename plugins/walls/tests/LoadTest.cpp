@@ -11,6 +11,6 @@ TEST_CASE("the built walls plugin loads through the host", "[walls]") {
   CHECK(p.name == "walls");
   CHECK(p.version == "1.0.0");
   CHECK(registry.shapes.find("cylinder") != nullptr);
-  for (const char* s : {"plate", "plane", "cylinder"})
+  for (const char* s : {"plate", "plane", "cylinder", "rounded-plate", "plate-with-hole"})
     CHECK(registry.detectorFor("sphere", s) != nullptr);
 }

@@ -8,7 +8,7 @@ TEST_CASE("walls plugin registers its shapes and sphere detectors", "[walls]") {
   Registry registry;
   Registrar r(registry, "walls");
   walls::registerAll(r);
-  for (const char* shape : {"plate", "plane", "cylinder"}) {
+  for (const char* shape : {"plate", "plane", "cylinder", "rounded-plate", "plate-with-hole"}) {
     INFO(shape);
     const auto* f = registry.shapes.find(shape);
     REQUIRE(f != nullptr);
@@ -22,8 +22,9 @@ TEST_CASE("walls plugin registers its shapes and sphere detectors", "[walls]") {
     CHECK(d->shapeB == shape);
     auto detector = d->make(Params());
     REQUIRE(detector != nullptr);
-    CHECK(detector->maxPoints() == 1);
+    // A sphere seated in a hole rests on two points of its rim.
+    CHECK(detector->maxPoints() == (shape == std::string("plate-with-hole") ? 2u : 1u));
   }
   CHECK(registry.shapes.find("plane")->params.empty());
-  CHECK(r.registered().size() == 6);
+  CHECK(r.registered().size() == 10);
 }
