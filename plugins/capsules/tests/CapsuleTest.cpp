@@ -13,10 +13,7 @@ using vedo::capsules::Capsule;
 
 namespace {
 RawParam scalar(double v) {
-  RawParam p;
-  p.kind = ParamKind::Scalar;
-  p.scalar = v;
-  return p;
+  return {ParamKind::Scalar, v, Vec3::Zero(), {}, {}};
 }
 
 // Volume and second moments of the capsule by slices across its axis: the

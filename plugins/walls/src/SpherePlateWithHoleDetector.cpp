@@ -17,32 +17,26 @@ Scalar holeRadius(const SurfacePoint& s, Scalar r, Scalar R) {
 
 void SpherePlateWithHoleDetector::detect(const InteractionContext& ctx, const PairRef* pairs,
                                          Index firstPair, std::size_t n, ContactBuffer& out) const {
-  const BodyStore& b = *ctx.bodies;
   for (std::size_t k = 0; k < n; ++k) {
     const PairRef p = pairs[k];
-    const Vec3& xi = b.x[p.i];
-    const Scalar r = b.radius[p.i];
-    const Vec3 xj = shiftedCentre(b.x[p.j], ctx.images, p.image);
-    const Scalar* row = ctx.shapeB->row(b.shapeRow[p.j]);
-    const Mat3 rot = b.q[p.j].toRotationMatrix();
-    const Vec3 local = rot.transpose() * (xi - xj);
-    const Vec3 h = Plate::halfExtents(row);
-    const Scalar R = row[PlateWithHole::HoleRadius];
+    const SphereOnWall w = sphereOnWall(ctx, p);
+    const Vec3 h = Plate::halfExtents(w.row);
+    const Scalar R = w.row[PlateWithHole::HoleRadius];
     const Index pair = firstPair + Index(k);
-    const SurfacePoint s = nearestOnHoledPlate(local, h, R);
-    if (s.distance - r < ctx.maxGap) {
-      writeWallContact(out.slot(), p.i, p.j, pair, xi, xj, r, rot * s.normal, s.distance,
-                       holeRadius(s, r, R));
+    const SurfacePoint s = nearestOnHoledPlate(w.local, h, R);
+    if (s.distance - w.r < ctx.maxGap) {
+      writeWallContact(out.slot(), p.i, p.j, pair, w.xi, w.xj, w.r, w.rot * s.normal, s.distance,
+                       holeRadius(s, w.r, R));
       out.slot().slot = 2 * pair;
       out.commit();
     }
     // The far side of the rim, when the centre is over or in the hole.
-    const Scalar rho = std::hypot(local.x(), local.y());
+    const Scalar rho = std::hypot(w.local.x(), w.local.y());
     if (!(rho < R)) continue;
-    const SurfacePoint f = nearestOnHoleBoundary(local, rho, R, h.z(), -1.0);
-    if (!(f.distance - r < ctx.maxGap)) continue;
-    writeWallContact(out.slot(), p.i, p.j, pair, xi, xj, r, rot * f.normal, f.distance,
-                     holeRadius(f, r, R));
+    const SurfacePoint f = nearestOnHoleBoundary(w.local, rho, R, h.z(), -1.0);
+    if (!(f.distance - w.r < ctx.maxGap)) continue;
+    writeWallContact(out.slot(), p.i, p.j, pair, w.xi, w.xj, w.r, w.rot * f.normal, f.distance,
+                     holeRadius(f, w.r, R));
     out.slot().slot = 2 * pair + 1;
     out.commit();
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "vedo/Contact.hpp"
+#include "vedo/InteractionContext.hpp"
 
 namespace vedo::walls {
 
@@ -28,6 +29,30 @@ inline void writeWallContact(Contact& c, Index i, Index j, Index pair, const Vec
 // The wall's centre for this pair (image 0 is no shift; images may be null).
 inline Vec3 shiftedCentre(const Vec3& x, const Vec3* images, std::uint32_t image) {
   return (image != 0 && images != nullptr) ? Vec3(x + images[image]) : x;
+}
+
+// What a sphere-wall detector starts from for pair p (i the sphere, j the
+// wall): the sphere's centre and radius, the wall's image-shifted centre,
+// rotation and shape row, and the sphere's centre in the wall's frame.
+struct SphereOnWall {
+  Vec3 xi;
+  Scalar r;
+  Vec3 xj;
+  Mat3 rot;
+  Vec3 local;
+  const Scalar* row;
+};
+
+inline SphereOnWall sphereOnWall(const InteractionContext& ctx, const PairRef& p) {
+  const BodyStore& b = *ctx.bodies;
+  SphereOnWall s;
+  s.xi = b.x[p.i];
+  s.r = b.radius[p.i];
+  s.xj = shiftedCentre(b.x[p.j], ctx.images, p.image);
+  s.rot = b.q[p.j].toRotationMatrix();
+  s.local = s.rot.transpose() * (s.xi - s.xj);
+  s.row = ctx.shapeB->row(b.shapeRow[p.j]);
+  return s;
 }
 
 } // namespace vedo::walls

@@ -16,11 +16,7 @@ using vedo::walls::SpherePlateWithHoleDetector;
 
 namespace {
 RawParam scalar(double v, int line = 0) {
-  RawParam p;
-  p.kind = ParamKind::Scalar;
-  p.scalar = v;
-  p.loc = SourceLoc{"s.yaml", line, 5};
-  return p;
+  return rawScalar(v, SourceLoc{"s.yaml", line, 5});
 }
 
 // The boundary of the plate (half extents h, hole radius R) in its frame:

@@ -15,13 +15,6 @@ using vedo::walls::RoundedPlate;
 using vedo::walls::SphereRoundedPlateDetector;
 
 namespace {
-RawParam scalar(double v) {
-  RawParam p;
-  p.kind = ParamKind::Scalar;
-  p.scalar = v;
-  return p;
-}
-
 // Distance from p (plate frame) to the rectangle [-a, a] x [-b, b] x {0},
 // by a grid of cells x cells points; `spacing` bounds its excess.
 Scalar sampledCoreDistance(const Vec3& p, Scalar a, Scalar b, int cells, Scalar& spacing) {
@@ -37,14 +30,15 @@ Scalar sampledCoreDistance(const Vec3& p, Scalar a, Scalar b, int cells, Scalar&
 TEST_CASE("rounded-plate parameters: half lengths and radius required and positive", "[walls]") {
   RoundedPlate plate{Params()};
   const ParamSpecs specs = RoundedPlate::specs();
-  const RawParams ok{
-      {"half_length_x", scalar(1.5)}, {"half_length_y", scalar(0.5)}, {"radius", scalar(0.1)}};
+  const RawParams ok{{"half_length_x", rawScalar(1.5)},
+                     {"half_length_y", rawScalar(0.5)},
+                     {"radius", rawScalar(0.1)}};
   CHECK(plate.shapeRow(Params::validate(specs, ok, {}, "rounded-plate")) ==
         std::vector<Scalar>{1.5, 0.5, 0.1});
   for (const char* name : {"half_length_x", "half_length_y", "radius"}) {
     INFO(name);
     RawParams zero = ok, missing = ok;
-    zero[name] = scalar(0.0);
+    zero[name] = rawScalar(0.0);
     missing.erase(name);
     CHECK_THROWS_AS(Params::validate(specs, zero, {}, "rounded-plate"), InputError);
     CHECK_THROWS_AS(Params::validate(specs, missing, {}, "rounded-plate"), InputError);

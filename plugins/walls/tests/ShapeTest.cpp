@@ -15,10 +15,7 @@ using vedo::walls::Plate;
 
 namespace {
 RawParam scalar(double v) {
-  RawParam p;
-  p.kind = ParamKind::Scalar;
-  p.scalar = v;
-  return p;
+  return rawScalar(v);
 }
 RawParam text(std::string v) {
   RawParam p;

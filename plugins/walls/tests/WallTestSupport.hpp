@@ -3,12 +3,18 @@
 #pragma once
 
 #include "vedo/ContactDetector.hpp"
+#include "vedo/Params.hpp"
 #include <random>
 #include <vector>
 
 namespace walltest {
 
 using namespace vedo;
+
+// A scalar parameter as the scenario reader gives it.
+inline RawParam rawScalar(double v, SourceLoc loc = {}) {
+  return {ParamKind::Scalar, v, Vec3::Zero(), {}, std::move(loc)};
+}
 
 inline Quat randomRotation(std::mt19937_64& rng) {
   std::normal_distribution<Scalar> g;
