@@ -372,6 +372,9 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
     m->bind(sim, ms.loc);
     a.measurements.push_back({ms.name, ms.type, std::move(m)});
   }
+  bool contacts = sys.outputContacts;
+  for (const auto& m : a.measurements) contacts = contacts || m.measurement->needsContacts();
+  sim.setContactCapture(contacts);
   return a;
 }
 

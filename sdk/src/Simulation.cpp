@@ -45,6 +45,7 @@ struct Simulation::ThreadScratch {
   std::vector<Remote> remote;
   std::vector<SolveTotals> totals;
   std::vector<std::uint64_t> records;
+  std::vector<ContactSample> captured; // this step's contacts, when captured
   Scalar worst = 0;
   Index worstI = kNoIndex, worstJ = kNoIndex;
   Scalar exchanged = 0;
@@ -201,9 +202,13 @@ void Simulation::computeImpacts() {
   for (const auto& g : groups) totalPairs += g.pairs.size();
   // Below a few chunks of work a parallel region costs more than it saves.
   const int nt = totalPairs > 16 * kChunk ? int(scratch_.size()) : 1;
+  // Contacts are kept only on the steps that will be written: the records
+  // themselves live in chunk buffers and are gone after the batch.
+  const bool capture = captureContacts_ && (step_ % outEvery_ == 0 || step_ == nSteps_);
   for (auto& s : scratch_) {
     s->totals.assign(groups.size(), SolveTotals{});
     s->records.assign(groups.size(), 0);
+    s->captured.clear();
     s->worst = 0;
     s->worstI = s->worstJ = kNoIndex;
     s->error = nullptr;
@@ -289,6 +294,7 @@ void Simulation::computeImpacts() {
               }
           }
           S.records[g] += nr;
+          if (capture) keepContacts(rec, nr, std::uint32_t(g), S.captured);
           const bool checkOverlap = !G.bonded;
           for (std::size_t r = 0; r < nr; ++r) {
             const Contact& k = rec[r];
@@ -346,7 +352,37 @@ void Simulation::computeImpacts() {
     }
   }
   for (auto& g : groups) dissipated_ += g.totals.dissipated;
+  if (capture) {
+    captured_.clear();
+    captured_.reserve([&] {
+      std::size_t total = 0;
+      for (int k = 0; k < nt; ++k) total += scratch_[std::size_t(k)]->captured.size();
+      return total;
+    }());
+    // In thread order: with static chunks, the same order in every run.
+    for (int k = 0; k < nt; ++k) {
+      const auto& c = scratch_[std::size_t(k)]->captured;
+      captured_.insert(captured_.end(), c.begin(), c.end());
+    }
+    capturedStep_ = step_;
+  }
   timers_.detectSolve += since(t0);
+}
+
+void Simulation::keepContacts(const Contact* rec, std::size_t n, std::uint32_t group,
+                              std::vector<ContactSample>& out) const {
+  for (std::size_t r = 0; r < n; ++r) {
+    const Contact& c = rec[r];
+    // A record carries a force (touching, bonded or ranged) or it is only a
+    // candidate within the detector's reach: those are not part of the network.
+    if (!(c.overlap > 0) && c.force.isZero(0) && c.couple.isZero(0)) continue;
+    out.push_back({bodies.id[c.i], bodies.id[c.j], c.i, c.j, group, bodies.x[c.i] + c.ri, c.n,
+                   c.force, c.overlap});
+  }
+}
+
+void Simulation::setContactCapture(bool on) {
+  captureContacts_ = on;
 }
 
 void Simulation::moveBodies(Half half) {

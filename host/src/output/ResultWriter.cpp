@@ -12,6 +12,11 @@
 //             total, contacts, pairs
 //   /frames   [T, N, 3] position, velocity, angular_velocity;
 //             [T, N, 4] orientation (w, x, y, z); row r is body /static/id[r]
+//   /contacts (with system.output.contacts or a measurement that needs them)
+//             [T] offset, count: the frame's rows of the [M...] datasets
+//             rows [M, 2] i64 (rows of /frames/*), body_ids [M, 2] u64,
+//             group u32, point, normal, force [M, 3] f64 (force on the
+//             first body), overlap [M]; sidecar <basename>-contacts.xmf
 //   /measurements/<name>   (one group per scenario measurement; attribute
 //             type; its summary values as double attributes, set on close)
 //             [T] time and one dataset per column, attribute unit
@@ -75,13 +80,13 @@ std::string isoNow() {
   return buf;
 }
 
-std::string sidecarPath(const std::string& path) {
+std::string sidecarPath(const std::string& path, const std::string& suffix = "") {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
-    return path.substr(0, dot) + ".xmf";
+    return path.substr(0, dot) + suffix + ".xmf";
   }
-  return path + ".xmf";
+  return path + suffix + ".xmf";
 }
 
 std::string baseName(const std::string& path) {
@@ -119,6 +124,8 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
     writeMeta(sim, pluginsDescription);
     writeStatic(sim);
     createSeries();
+    contacts_ = sim.capturesContacts();
+    if (contacts_) createContacts();
     file_.flush();
   } catch (...) {
     releaseDatasets();
@@ -243,6 +250,81 @@ void ResultWriter::createSeries() {
   orientation_.setAttribute("components", "w x y z");
 }
 
+void ResultWriter::createContacts() {
+  contactsXmfPath_ = sidecarPath(path_, "-contacts");
+  h5::Group g = file_.createGroup("contacts");
+  g.setAttribute("description", "the contact network at each frame; frame t holds rows "
+                                "[offset[t], offset[t] + count[t]) of the other datasets");
+  cOffset_ = g.createExtendible<std::uint64_t>("offset", {}, {kSeriesChunk});
+  cCount_ = g.createExtendible<std::uint64_t>("count", {}, {kSeriesChunk});
+  constexpr hsize_t chunk = 8192;
+  cRows_ = g.createExtendible<std::int64_t>("rows", {2}, {chunk, 2});
+  cIds_ = g.createExtendible<std::uint64_t>("body_ids", {2}, {chunk, 2});
+  cGroup_ = g.createExtendible<std::uint32_t>("group", {}, {chunk});
+  cPoint_ = g.createExtendible<double>("point", {3}, {chunk, 3});
+  cNormal_ = g.createExtendible<double>("normal", {3}, {chunk, 3});
+  cForce_ = g.createExtendible<double>("force", {3}, {chunk, 3});
+  cOverlap_ = g.createExtendible<double>("overlap", {}, {chunk});
+  cRows_.setAttribute("description", "rows of /frames/* (= of /static/id) of the two bodies");
+  cPoint_.setAttribute("unit", "m");
+  cNormal_.setAttribute("description", "unit normal from the second body towards the first");
+  cForce_.setAttribute("unit", "N");
+  cForce_.setAttribute("description", "on the first body; the second gets its opposite");
+  cOverlap_.setAttribute("unit", "m");
+  cOverlap_.setAttribute("description", "> 0 penetration, < 0 gap (ranged forces)");
+}
+
+std::size_t ResultWriter::rowOf(BodyId id) const {
+  if (denseIds_) return std::size_t(id - 1);
+  return std::size_t(std::lower_bound(ids_.begin(), ids_.end(), id) - ids_.begin());
+}
+
+// Extends and writes the frame's rows; rollback() undoes it with the frames.
+void ResultWriter::writeContacts(const Simulation& sim, std::uint64_t frame) {
+  // Only contacts of this very step: a frame written at another time (an
+  // interrupt) has none rather than stale ones.
+  static const std::vector<ContactSample> kNone;
+  const auto& cs = sim.capturedStep() == sim.stepIndex() ? sim.capturedContacts() : kNone;
+  const std::size_t m = cs.size();
+  cRowBuf_.resize(2 * m);
+  cIdBuf_.resize(2 * m);
+  cGroupBuf_.resize(m);
+  cPointBuf_.resize(3 * m);
+  cNormalBuf_.resize(3 * m);
+  cForceBuf_.resize(3 * m);
+  cOverlapBuf_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const ContactSample& c = cs[k];
+    cRowBuf_[2 * k] = std::int64_t(rowOf(c.i));
+    cRowBuf_[2 * k + 1] = std::int64_t(rowOf(c.j));
+    cIdBuf_[2 * k] = c.i;
+    cIdBuf_[2 * k + 1] = c.j;
+    cGroupBuf_[k] = c.group;
+    for (int d = 0; d < 3; ++d) {
+      cPointBuf_[3 * k + std::size_t(d)] = c.point[d];
+      cNormalBuf_[3 * k + std::size_t(d)] = c.normal[d];
+      cForceBuf_[3 * k + std::size_t(d)] = c.force[d];
+    }
+    cOverlapBuf_[k] = c.overlap;
+  }
+  const std::uint64_t first = contactRows_, count = m;
+  cOffset_.resize(frame + 1);
+  cCount_.resize(frame + 1);
+  cOffset_.writeRows(frame, 1, &first);
+  cCount_.writeRows(frame, 1, &count);
+  for (h5::Dataset* d : {&cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})
+    d->resize(first + m);
+  if (m > 0) {
+    cRows_.writeRows(first, m, cRowBuf_.data());
+    cIds_.writeRows(first, m, cIdBuf_.data());
+    cGroup_.writeRows(first, m, cGroupBuf_.data());
+    cPoint_.writeRows(first, m, cPointBuf_.data());
+    cNormal_.writeRows(first, m, cNormalBuf_.data());
+    cForce_.writeRows(first, m, cForceBuf_.data());
+    cOverlap_.writeRows(first, m, cOverlapBuf_.data());
+  }
+}
+
 void ResultWriter::mapRows(const Simulation& sim) {
   const BodyStore& b = sim.bodies;
   // Fewer bodies than at the start: the zone of interest removed some; their
@@ -364,11 +446,17 @@ void ResultWriter::write(const Simulation& sim) {
       buf4_[4 * r + 3] = q.z();
     }
     orientation_.writeRows(t, 1, buf4_.data());
+    if (contacts_) writeContacts(sim, t);
   } catch (...) {
     rollback(t);
     throw;
   }
-  frames_.push_back({double(sim.time()), sim.stepIndex()});
+  XdmfFrame fr{double(sim.time()), sim.stepIndex(), contactRows_, 0};
+  if (contacts_) {
+    fr.contactCount = cOverlap_.dims().at(0) - contactRows_;
+    contactRows_ += fr.contactCount;
+  }
+  frames_.push_back(fr);
   if (options_.flushEachWrite) flush();
 }
 
@@ -380,6 +468,12 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
     }
     for (MeasurementOut& m : measurements_)
       for (h5::Dataset& d : m.columns) d.resize(frames);
+    if (contacts_) {
+      cOffset_.resize(frames);
+      cCount_.resize(frames);
+      for (h5::Dataset* d : {&cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})
+        d->resize(contactRows_);
+    }
     file_.flush();
   } catch (const std::exception& e) {
     std::cerr << "vedo-sim: " << path_ << ": could not undo a failed write: " << e.what() << "\n";
@@ -393,6 +487,8 @@ void ResultWriter::flush() {
   // disk does not hold.
   if (xmfFrames_ != frames_.size()) {
     writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_));
+    if (contacts_)
+      writeFileAtomically(contactsXmfPath_, xdmfContactsText(h5Name_, n_, contactRows_, frames_));
     xmfFrames_ = frames_.size();
   }
 }
@@ -401,6 +497,9 @@ void ResultWriter::flush() {
 void ResultWriter::releaseDatasets() {
   series_.clear();
   measurements_.clear();
+  for (h5::Dataset* d :
+       {&cOffset_, &cCount_, &cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})
+    *d = {};
   for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) *d = {};
 }
 

@@ -77,6 +77,20 @@ private:
     std::vector<double> values;
   };
   std::vector<MeasurementOut> measurements_;
+
+  // The contact network (when the kernel captures it): rows appended per
+  // frame, /contacts/offset and /contacts/count say which rows a frame has.
+  void createContacts();
+  void writeContacts(const vedo::Simulation& sim, std::uint64_t frame);
+  bool contacts_ = false;
+  std::string contactsXmfPath_;
+  std::uint64_t contactRows_ = 0;
+  h5::Dataset cOffset_, cCount_, cRows_, cIds_, cGroup_, cPoint_, cNormal_, cForce_, cOverlap_;
+  std::vector<std::int64_t> cRowBuf_;
+  std::vector<std::uint64_t> cIdBuf_;
+  std::vector<std::uint32_t> cGroupBuf_;
+  std::vector<double> cPointBuf_, cNormalBuf_, cForceBuf_, cOverlapBuf_;
+  std::size_t rowOf(vedo::BodyId id) const;
   void writeSummaries();
 
   std::vector<Index> rowIndex_;

@@ -61,6 +61,33 @@ struct Writer {
     out += indent + "</DataItem>\n";
   }
 
+  // Rows [first, first + count) of the [M, width] dataset `path`.
+  void rows(const std::string& indent, std::uint64_t first, std::uint64_t count, const char* path,
+            int width, const char* type, int precision, const std::string& total) {
+    const std::string w = std::to_string(width), c = std::to_string(count);
+    const std::string dims = width > 1 ? c + " " + w : c;
+    out += indent + "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" + dims +
+           "\" Type=\"HyperSlab\">\n";
+    if (width > 1)
+      out += indent + " <DataItem Dimensions=\"3 2\" Format=\"XML\">" + std::to_string(first) +
+             " 0 1 1 " + c + " " + w + "</DataItem>\n";
+    else
+      out += indent + " <DataItem Dimensions=\"3 1\" Format=\"XML\">" + std::to_string(first) +
+             " 1 " + c + "</DataItem>\n";
+    out += indent + " <DataItem Dimensions=\"" + (width > 1 ? total + " " + w : total) +
+           "\" NumberType=\"" + type + "\" Precision=\"" + std::to_string(precision) +
+           "\" Format=\"HDF\">" + h5 + ":" + path + "</DataItem>\n";
+    out += indent + "</DataItem>\n";
+  }
+
+  void cellAttribute(const char* name, const char* kind, const XdmfFrame& f, const char* path,
+                     int width, const char* type, int precision, const std::string& total) {
+    out += "   <Attribute Name=\"" + std::string(name) + "\" AttributeType=\"" + kind +
+           "\" Center=\"Cell\">\n";
+    rows("    ", f.contactOffset, f.contactCount, path, width, type, precision, total);
+    out += "   </Attribute>\n";
+  }
+
   void staticAttribute(const char* name, const char* path, const char* type, int precision) {
     out += "   <Attribute Name=\"" + std::string(name) +
            "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
@@ -108,6 +135,38 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
     x.staticAttribute("shape", "/static/shape", "UInt", 4);
     x.vectorAttribute("velocity", f, "/frames/velocity");
     x.vectorAttribute("angular_velocity", f, "/frames/angular_velocity");
+    x.out += "  </Grid>\n";
+  }
+  x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return std::move(x.out);
+}
+
+std::string xdmfContactsText(const std::string& h5Name, std::uint64_t bodies,
+                             std::uint64_t contacts, const std::vector<XdmfFrame>& frames) {
+  Writer x;
+  x.h5 = escape(h5Name);
+  x.n = std::to_string(bodies);
+  x.t = std::to_string(frames.size());
+  const std::string m = std::to_string(contacts);
+  x.out += "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
+  x.out += "<Xdmf Version=\"2.0\">\n <Domain>\n";
+  x.out += "  <Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::uint64_t f = 0; f < frames.size(); ++f) {
+    const XdmfFrame& fr = frames[f];
+    if (fr.contactCount == 0) continue;
+    x.out += "  <Grid Name=\"step_" + std::to_string(fr.step) + "\" GridType=\"Uniform\">\n";
+    x.out += "   <Time Value=\"" + number(fr.time) + "\"/>\n";
+    x.out += "   <Topology TopologyType=\"Polyline\" NumberOfElements=\"" +
+             std::to_string(fr.contactCount) + "\" NodesPerElement=\"2\">\n";
+    x.rows("    ", fr.contactOffset, fr.contactCount, "/contacts/rows", 2, "Int", 8, m);
+    x.out += "   </Topology>\n";
+    x.out += "   <Geometry GeometryType=\"XYZ\">\n";
+    x.slab("    ", f, "/frames/position", 3);
+    x.out += "   </Geometry>\n";
+    x.cellAttribute("force", "Vector", fr, "/contacts/force", 3, "Float", 8, m);
+    x.cellAttribute("normal", "Vector", fr, "/contacts/normal", 3, "Float", 8, m);
+    x.cellAttribute("overlap", "Scalar", fr, "/contacts/overlap", 1, "Float", 8, m);
+    x.cellAttribute("group", "Scalar", fr, "/contacts/group", 1, "UInt", 4, m);
     x.out += "  </Grid>\n";
   }
   x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";

@@ -13,12 +13,20 @@ namespace vedo::host {
 struct XdmfFrame {
   double time = 0;
   std::uint64_t step = 0;
+  std::uint64_t contactOffset = 0, contactCount = 0; // rows of /contacts/* (if written)
 };
 
 // The whole sidecar for `frames` of `bodies` bodies stored in the HDF5 file
 // `h5Name` (a path relative to the sidecar, normally the basename).
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
                      const std::vector<XdmfFrame>& frames);
+
+// The contact network sidecar: per frame, one line (Polyline cell) per contact
+// between the two bodies' positions, with the force, normal, overlap and
+// group as cell data; `contacts` is the total rows of /contacts/*. Frames
+// without contacts are left out (a grid of zero cells is not valid XDMF).
+std::string xdmfContactsText(const std::string& h5Name, std::uint64_t bodies,
+                             std::uint64_t contacts, const std::vector<XdmfFrame>& frames);
 
 // Writes `text` to `path` through a temporary beside it and a rename, so a
 // reader (or a crash) sees either the old file or the new one, never half.

@@ -32,10 +32,16 @@ FieldSpec readField(const Entry& item) {
 }
 
 void readOutput(SystemParameter& s, const Entry& e) {
-  const MapView m(e, {"file", "every"}, "{file: name.h5, every: seconds}");
+  const MapView m(e, {"file", "every", "contacts"},
+                  "{file: name.h5, every: seconds, contacts: true|false}");
   s.outputLoc = e.loc;
   if (const Entry* f = m.find("file")) s.outputFile = text(*f, "a file name");
   if (const Entry* ev = m.find("every")) s.outputEvery = positive(*ev, "simulated seconds");
+  if (const Entry* c = m.find("contacts")) {
+    const std::string v = text(*c, "true or false");
+    if (v != "true" && v != "false") expected(*c, "true or false");
+    s.outputContacts = v == "true";
+  }
 }
 
 void readMediator(Context& c, const Entry& e) {
@@ -89,8 +95,7 @@ void readRelax(SystemParameter& s, const Entry& e) {
                   "overlap / smaller radius is at most this}");
   s.relaxLoc = e.loc;
   s.relaxSteps = 10000;
-  if (const Entry* n = m.find("steps"))
-    s.relaxSteps = std::uint64_t(integer(*n, 1, 100000000));
+  if (const Entry* n = m.find("steps")) s.relaxSteps = std::uint64_t(integer(*n, 1, 100000000));
   if (const Entry* o = m.find("overlap")) s.relaxOverlap = nonNegative(*o, "- (of the radius)");
 }
 

@@ -21,6 +21,7 @@ struct SystemParameter {
   Scalar endTime = 0;
   std::string outputFile;
   Scalar outputEvery = 0; // simulated seconds between outputs
+  bool outputContacts = false; // write the contact network at every output
   std::vector<FieldSpec> fields;
   std::string mediator = "explicit";
   RawParams mediatorParams;

@@ -33,6 +33,9 @@ public:
     (void)sim;
     (void)at;
   }
+  // True if sample() reads Simulation::capturedContacts() (stress averages):
+  // the kernel then keeps the contacts of every output step.
+  virtual bool needsContacts() const { return false; }
   virtual std::vector<MeasurementColumn> columns() const = 0;
   // One value per column into values[0 .. columns().size()), at every output.
   virtual void sample(const Simulation& sim, double* values) = 0;

@@ -25,6 +25,16 @@ struct Energies {
   Scalar total() const { return kineticTranslational + kineticRotational + potential + elastic; }
 };
 
+// One contact of the network at an output step (the contact network export,
+// stress averages): who, where, and the force on i (j gets its opposite).
+struct ContactSample {
+  BodyId i, j;
+  Index indexI, indexJ; // body indices at the step it was taken
+  std::uint32_t group;  // interaction group
+  Vec3 point, normal, force;
+  Scalar overlap;
+};
+
 struct ShapeKind {
   std::string name;
   std::unique_ptr<DiscreteObjectType> type;
@@ -109,6 +119,14 @@ public:
   void computeImpacts();
   MotionContext motionContext() const;
 
+  // Keep the contacts of every output step (every outputInterval() steps,
+  // the last step, and the initial impacts computed after this call).
+  void setContactCapture(bool on);
+  bool capturesContacts() const { return captureContacts_; }
+  // The contacts of the last captured step (capturedStep()), in a fixed order.
+  const std::vector<ContactSample>& capturedContacts() const { return captured_; }
+  std::uint64_t capturedStep() const { return capturedStep_; }
+
   // Rebuilds neighbour lists now (or only if bodies moved far enough).
   void refreshNeighbours(bool force);
 
@@ -140,6 +158,8 @@ private:
   void round(bool fusedStart);
   void checkHealth();
   void rebuildIdMap();
+  void keepContacts(const Contact* rec, std::size_t n, std::uint32_t group,
+                    std::vector<ContactSample>& out) const;
   std::size_t removeOutsideZone();
 
   BroadPhase broad_;
@@ -153,6 +173,9 @@ private:
   Index worstI_ = kNoIndex, worstJ_ = kNoIndex;
   std::vector<Index> idToIndex_;
   StepTimers timers_;
+  bool captureContacts_ = false;
+  std::vector<ContactSample> captured_;
+  std::uint64_t capturedStep_ = ~std::uint64_t(0);
   bool zone_ = false;
   Vec3 zoneLo_ = Vec3::Zero(), zoneHi_ = Vec3::Zero();
   std::uint64_t removed_ = 0;
