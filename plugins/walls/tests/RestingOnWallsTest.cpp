@@ -1,6 +1,7 @@
 // Whole scenarios (spheres, walls, contact-laws plugins) on the rounded plate
 // and the plate with a hole, linear law: a sphere resting on a face, on a
-// rounded edge and on a hole's face settles at m g / kn within 1 %; a sphere
+// rounded edge and on a hole's face settles at m g / kn within 1 % (Hertz on
+// the rounded edge: at the Hertz overlap, within 1 %); a sphere
 // wider than the hole, seated on its rim, where the two rim points each
 // carry kn delta cos(theta), at 2 kn delta cos(theta) = m g within 1 %; a
 // smaller one falls through; a mobile rounded plate or plate with a hole
@@ -24,10 +25,18 @@ std::string vec(const Vec3& v) {
   return s.str();
 }
 
+std::string linear(double friction) {
+  std::ostringstream s;
+  s << "    solver: spring-dashpot-friction\n"
+    << "    params: {kn: " << kn << ", damping_ratio: 0.5, friction: " << friction << "}\n";
+  return s.str();
+}
+
 // A sphere (id 1, at `start`) and a fixed wall (id 2, model text `wall`, at
-// the origin with `orientation`), linear law with damping and `friction`.
+// the origin with `orientation`), by default with a linear law with damping
+// and friction.
 std::string sphereOnWall(const std::string& wall, const std::string& orientation, const Vec3& start,
-                         double sphereRadius = r, double friction = 0.3) {
+                         double sphereRadius = r, const std::string& law = linear(0.3)) {
   std::ostringstream y;
   y.precision(17);
   y << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
@@ -36,8 +45,8 @@ std::string sphereOnWall(const std::string& wall, const std::string& orientation
     << "  wall: {" << wall << ", density: 7800, behavior: fixed}\n"
     << "objects:\n  - {model: ball, id: 1, position: " << vec(start) << "}\n"
     << "  - {model: wall, id: 2, position: [0, 0, 0], orientation: " << orientation << "}\n"
-    << "interactions:\n  - between: [ball, wall]\n    solver: spring-dashpot-friction\n"
-    << "    params: {kn: " << kn << ", damping_ratio: 0.5, friction: " << friction << "}\n";
+    << "interactions:\n  - between: [ball, wall]\n"
+    << law;
   return y.str();
 }
 
@@ -77,6 +86,20 @@ TEST_CASE("walls: a sphere resting on a rounded plate's rounded edge settles at 
   CHECK(0.004 + r - std::hypot(x.x(), x.z() - 0.03) == Approx(delta).epsilon(0.01));
 }
 
+TEST_CASE(
+    "walls: hertz-mindlin on a rounded edge settles at the Hertz overlap, R* = r rho / (r + rho)") {
+  const double edge = 0.004, E = 5e6, nu = 0.3, yStar = E / (2 * (1 - nu * nu));
+  const double rStar = r * edge / (r + edge);
+  const double delta = std::pow(3 * m * g / (4 * yStar * std::sqrt(rStar)), 2.0 / 3.0);
+  const std::string hertz = "    solver: hertz-mindlin\n"
+                            "    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, "
+                            "restitution: 0.3, friction: 0.3}\n";
+  Assembly a = test::harness().assemble(
+      sphereOnWall(rounded, onEdge, Vec3(0, 0.01, 0.03 + edge + r - 0.9 * delta), r, hertz));
+  const Vec3 x = restingCentre(*a.simulation, 0.15);
+  CHECK(edge + r - std::hypot(x.x(), x.z() - 0.03) == Approx(delta).epsilon(0.01));
+}
+
 TEST_CASE("walls: a sphere resting on a plate with a hole, beside the hole, settles at m g / kn") {
   const double delta = m * g / kn;
   Assembly a =
@@ -99,8 +122,8 @@ TEST_CASE("walls: a sphere seated on the rim of a hole settles where two rim poi
   // Frictionless: the rim's normals are inclined, so with friction the
   // tangential springs loaded while the sphere sinks in would carry part of
   // the weight (about 5 % here) and the normal springs less.
-  Assembly a =
-      test::harness().assemble(sphereOnWall(holed, level, Vec3(0, 0, zRest + 0.5 * delta), r, 0.0));
+  Assembly a = test::harness().assemble(
+      sphereOnWall(holed, level, Vec3(0, 0, zRest + 0.5 * delta), r, linear(0.0)));
   const Vec3 x = restingCentre(*a.simulation, 0.1);
   CHECK(std::hypot(x.x(), x.y()) < 1e-9);
   CHECK(r - std::hypot(R, x.z()) == Approx(delta).epsilon(0.01));
