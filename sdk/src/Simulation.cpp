@@ -377,7 +377,7 @@ void Simulation::keepContacts(const Contact* rec, std::size_t n, std::uint32_t g
     // candidate within the detector's reach: those are not part of the network.
     if (!(c.overlap > 0) && c.force.isZero(0) && c.couple.isZero(0)) continue;
     out.push_back({bodies.id[c.i], bodies.id[c.j], c.i, c.j, group, bodies.x[c.i] + c.ri, c.n,
-                   c.force, c.overlap});
+                   c.force, c.ri, c.rj, c.overlap});
   }
 }
 

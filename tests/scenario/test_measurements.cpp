@@ -34,7 +34,7 @@ std::string fallingColumn(double every, const std::string& measurements) {
 void sampleAll(Assembly& a, std::vector<std::vector<double>>& out) {
   out.clear();
   for (auto& m : a.measurements) {
-    out.emplace_back(m.measurement->columns().size());
+    out.emplace_back(sampleSize(m.measurement->columns()));
     m.measurement->sample(*a.simulation, out.back().data());
   }
 }
@@ -145,4 +145,61 @@ TEST_CASE("measurements: unknown type, group and parameter are input errors with
   CHECK_THAT(message("  x: {type: plane-passage, group: beads, fraction: 2}\n"),
              Catch::Contains("test.yaml:13") && Catch::Contains("fraction"));
   CHECK_THAT(message("  x: {type: extent}\n"), Catch::Contains("group"));
+}
+
+TEST_CASE("grid-average: packing fraction of a simple cubic lattice is pi/6") {
+  // Spheres of radius 0.01 on a 0.02 m cubic lattice, 4 x 4 x 4 sites from
+  // 0.01: 2 x 2 x 2 cells of 0.04 m hold 8 centres each.
+  std::ostringstream y;
+  y << "vedo: 1\nplugins: [spheres]\nsystem: {dt: 1.0e-4, end_time: 1.0e-3}\n"
+    << "models:\n  bead: {shape: sphere, radius: 0.01, density: 1000, group: beads}\n"
+    << "objects:\n  - lattice: {model: bead, type: sc, origin: [0.01, 0.01, 0.01], spacing: "
+       "0.02, count: [4, 4, 4]}\n"
+    << "measurements:\n  grid: {type: grid-average, group: beads, lo: [0, 0, 0], hi: [0.08, "
+       "0.08, 0.08], cells: [2, 2, 2]}\n";
+  Assembly a = test::harness().assemble(y.str());
+  std::vector<std::vector<double>> v;
+  sampleAll(a, v);
+  REQUIRE(v[0].size() == 8 * (1 + 3 + 6 + 1));
+  for (std::size_t c = 0; c < 8; ++c) {
+    CHECK(v[0][c] == Approx(M_PI / 6).epsilon(1e-12));
+    CHECK(v[0][8 * 10 + c] == 8); // count
+  }
+}
+
+TEST_CASE("grid-average: stress of a resting column is its weight's moment") {
+  // N spheres (radius R, mass m) resting in a column on a floor: contact k
+  // from the bottom carries (N - k) m g, and the per-body Love-Weber sum
+  // gives sigma_zz V = m g R N^2 (to the overlaps, < 1e-4 R here).
+  const int n = 5;
+  const double r = 0.01, rho = 1000, g = 9.81, kn = 1e6;
+  const double m = 4.0 / 3.0 * M_PI * r * r * r * rho;
+  std::ostringstream y;
+  y.precision(17);
+  y << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
+    << "system: {dt: 2.0e-6, end_time: 1, output: {every: 2.0e-3}, fields: [{type: gravity, g: "
+       "[0, 0, "
+    << -g << "]}]}\n"
+    << "models:\n  bead: {shape: sphere, radius: " << r << ", density: " << rho
+    << ", group: beads}\n  floor: {shape: plane, density: 0, behavior: fixed, group: walls}\n"
+    << "objects:\n  - {model: floor, position: [0, 0, 0]}\n";
+  for (int k = 0; k < n; ++k) y << "  - {model: bead, position: [0, 0, " << r + 2 * r * k << "]}\n";
+  y << "interactions:\n  - between: [beads, beads]\n    solver: spring-dashpot-friction\n"
+    << "    params: {kn: " << kn << ", damping_ratio: 0.7, friction: 0.5}\n"
+    << "  - between: [beads, walls]\n    solver: spring-dashpot-friction\n"
+    << "    params: {kn: " << kn << ", damping_ratio: 0.7, friction: 0.5}\n"
+    << "measurements:\n  grid: {type: grid-average, group: beads, lo: [-0.05, -0.05, -0.01], "
+       "hi: [0.05, 0.05, 0.11], cells: [1, 1, 1]}\n";
+  Assembly a = test::harness().assemble(y.str());
+  Simulation& s = *a.simulation;
+  REQUIRE(s.capturesContacts());
+  s.advance(50 * s.outputInterval()); // 0.1 s: ~60 periods of the stiffest mode, damped
+  std::vector<std::vector<double>> v;
+  sampleAll(a, v);
+  const double volume = 0.1 * 0.1 * 0.12;
+  const double* sigma = v[0].data() + 1 + 3; // after packing fraction and velocity
+  CHECK(sigma[2] * volume == Approx(m * g * r * n * n).epsilon(1e-3));
+  CHECK(std::abs(sigma[0]) < 1e-6 * sigma[2]);
+  CHECK(std::abs(sigma[4]) < 1e-6 * sigma[2]);
+  CHECK(v[0][0] == Approx(n * 4.0 / 3.0 * M_PI * r * r * r / volume).epsilon(1e-12));
 }

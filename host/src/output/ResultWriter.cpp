@@ -355,15 +355,23 @@ void ResultWriter::addMeasurement(const std::string& name, const std::string& ty
   if (!frames_.empty()) throw std::logic_error("result output: measurements come before frames");
   h5::Group all =
       measurements_.empty() ? file_.createGroup("measurements") : file_.openGroup("measurements");
-  MeasurementOut out{&m, all.createGroup(linkName(name)), {}, {}};
+  MeasurementOut out{&m, all.createGroup(linkName(name)), {}, {}, {}};
   out.group.setAttribute("type", type);
   out.columns.push_back(out.group.createExtendible<double>("time", {}, {kSeriesChunk}));
   out.columns.back().setAttribute("unit", "s");
+  out.at.push_back(0);
+  std::size_t size = 1;
   for (const MeasurementColumn& c : m.columns()) {
-    out.columns.push_back(out.group.createExtendible<double>(linkName(c.name), {}, {kSeriesChunk}));
+    std::vector<hsize_t> dims(c.dims.begin(), c.dims.end()), chunk{kSeriesChunk};
+    // A field is written a frame at a time: one frame per chunk.
+    if (!dims.empty()) chunk[0] = 1;
+    chunk.insert(chunk.end(), dims.begin(), dims.end());
+    out.columns.push_back(out.group.createExtendible<double>(linkName(c.name), dims, chunk));
     out.columns.back().setAttribute("unit", c.unit);
+    out.at.push_back(size);
+    size += c.size();
   }
-  out.values.resize(out.columns.size());
+  out.values.resize(size);
   measurements_.push_back(std::move(out));
 }
 
@@ -413,7 +421,7 @@ void ResultWriter::write(const Simulation& sim) {
     for (MeasurementOut& m : measurements_)
       for (std::size_t k = 0; k < m.columns.size(); ++k) {
         m.columns[k].resize(t + 1);
-        m.columns[k].writeRows(t, 1, &m.values[k]);
+        m.columns[k].writeRows(t, 1, &m.values[m.at[k]]);
       }
     for (std::size_t s = 0, c = 0; s < kSeriesCount; ++s) {
       if (kSeries[s].integer) {

@@ -74,6 +74,7 @@ private:
     vedo::Measurement* measurement;
     h5::Group group;
     std::vector<h5::Dataset> columns; // time first, then the measurement's columns
+    std::vector<std::size_t> at;      // where each column's values start
     std::vector<double> values;
   };
   std::vector<MeasurementOut> measurements_;

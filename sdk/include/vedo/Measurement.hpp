@@ -14,9 +14,20 @@ namespace vedo {
 
 class Simulation;
 
+// A column is one number per sample, or an array of `dims` (a field on a
+// grid: dims {nx, ny, nz, 6}), stored row-major in the sample's values.
 struct MeasurementColumn {
   std::string name, unit;
+  std::vector<std::size_t> dims = {};
+  std::size_t size() const {
+    std::size_t n = 1;
+    for (std::size_t d : dims) n *= d;
+    return n;
+  }
 };
+
+// Values one sample() writes: the sum of the columns' sizes.
+std::size_t sampleSize(const std::vector<MeasurementColumn>& columns);
 
 struct SummaryValue {
   std::string name;
@@ -37,7 +48,8 @@ public:
   // the kernel then keeps the contacts of every output step.
   virtual bool needsContacts() const { return false; }
   virtual std::vector<MeasurementColumn> columns() const = 0;
-  // One value per column into values[0 .. columns().size()), at every output.
+  // The columns' values, one after the other, into values[0 .. sampleSize(columns())),
+  // at every output.
   virtual void sample(const Simulation& sim, double* values) = 0;
   // Derived figures from what sample() has seen (e.g. a discharge time), for
   // the end-of-run printout and the result file.

@@ -32,6 +32,7 @@ struct ContactSample {
   Index indexI, indexJ; // body indices at the step it was taken
   std::uint32_t group;  // interaction group
   Vec3 point, normal, force;
+  Vec3 ri, rj; // from each body's centre (j: its periodic image) to the point
   Scalar overlap;
 };
 

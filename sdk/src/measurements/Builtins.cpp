@@ -6,6 +6,7 @@ void registerBuiltinMeasurements(Registrar& r) {
   measurements::registerPlanePassage(r);
   measurements::registerExtent(r);
   measurements::registerGranularTemperature(r);
+  measurements::registerGridAverage(r);
 }
 
 } // namespace vedo

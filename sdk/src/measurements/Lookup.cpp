@@ -14,6 +14,12 @@ std::uint32_t find(const std::vector<std::string>& names, const std::string& nam
 }
 } // namespace
 
+std::size_t sampleSize(const std::vector<MeasurementColumn>& columns) {
+  std::size_t n = 0;
+  for (const auto& c : columns) n += c.size();
+  return n;
+}
+
 std::uint32_t groupIndex(const Simulation& sim, const std::string& name, const SourceLoc& at) {
   return find(sim.groupNames, name, at, "group");
 }

@@ -12,5 +12,6 @@ namespace vedo::measurements {
 void registerPlanePassage(Registrar& r);
 void registerExtent(Registrar& r);
 void registerGranularTemperature(Registrar& r);
+void registerGridAverage(Registrar& r);
 
 } // namespace vedo::measurements
