@@ -48,11 +48,13 @@ void mergeRegistry(Registry& to, Registry& from, const std::string& plugin) {
   checkFree(to.detectors, from.detectors, plugin, "detector");
   checkFree(to.solvers, from.solvers, plugin, "solver");
   checkFree(to.mediators, from.mediators, plugin, "mediator");
+  checkFree(to.measurements, from.measurements, plugin, "measurement");
   moveAll(to.shapes, from.shapes);
   moveAll(to.motions, from.motions);
   moveAll(to.detectors, from.detectors);
   moveAll(to.solvers, from.solvers);
   moveAll(to.mediators, from.mediators);
+  moveAll(to.measurements, from.measurements);
   for (auto& kv : from.detectorForPair) to.detectorForPair[kv.first] = kv.second;
 }
 
