@@ -1,5 +1,6 @@
 #include "Registration.hpp"
 #include "BindingSpringDashpotFriction.hpp"
+#include "Measurements.hpp"
 
 namespace vedo::concrete {
 
@@ -9,6 +10,7 @@ void registerConcrete(Registrar& r) {
       "the paper's ISwSDF plus a constant binding force that holds touching objects together "
       "until a pull above it separates them (self-compacting concrete, Section 5.2)",
       BindingSpringDashpotFriction::specs()));
+  registerMeasurements(r);
 }
 
 } // namespace vedo::concrete
