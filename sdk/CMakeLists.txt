@@ -21,7 +21,8 @@ add_library(vedo-sdk SHARED
   src/measurements/PlanePassage.cpp
   src/measurements/Extent.cpp
   src/measurements/GranularTemperature.cpp
-  src/measurements/GridAverage.cpp)
+  src/measurements/GridAverage.cpp
+  src/measurements/PlaneFlux.cpp)
 add_library(vedo::sdk ALIAS vedo-sdk)
 target_include_directories(vedo-sdk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(vedo-sdk PUBLIC

@@ -203,3 +203,28 @@ TEST_CASE("grid-average: stress of a resting column is its weight's moment") {
   CHECK(std::abs(sigma[4]) < 1e-6 * sigma[2]);
   CHECK(v[0][0] == Approx(n * 4.0 / 3.0 * M_PI * r * r * r / volume).epsilon(1e-12));
 }
+
+TEST_CASE("plane-flux: signed crossings and the mass rate through a plane") {
+  // Beads at x = 1 (vx = +2) and x = 2 (vx = -2) cross the plane x = 1.5
+  // in opposite directions at t = 0.25 s; the one at x = 0 never does.
+  Assembly a = test::harness().assemble(fallingColumn(
+      1e-2, "  f: {type: plane-flux, group: beads, point: [1.5, 0, 0], normal: [1, 0, 0]}\n"
+            "  g: {type: plane-flux, group: beads, point: [1.1, 0, 0], normal: [1, 0, 0]}\n"));
+  Simulation& s = *a.simulation;
+  std::vector<std::vector<double>> v;
+  const double mBead = 4.0 / 3.0 * M_PI * 1e-6 * 1000;
+  double rateSeen = 0;
+  while (s.stepIndex() < s.totalSteps()) {
+    sampleAll(a, v);
+    if (v[1][2] != 0) rateSeen = v[1][2];
+    s.advance(s.outputInterval());
+  }
+  sampleAll(a, v);
+  CHECK(v[0][0] == 0); // +1 and -1
+  CHECK(v[0][1] == Approx(0).margin(1e-15));
+  // x = 1.1 is crossed at 0.05 s (+, the bead going right) and at 0.45 s
+  // (-, the one going left): after 0.4 s only the first.
+  CHECK(v[1][0] == 1);
+  CHECK(v[1][1] == Approx(mBead).epsilon(1e-12));
+  CHECK(rateSeen == Approx(mBead / 1e-2).epsilon(1e-9));
+}

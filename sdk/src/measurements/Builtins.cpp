@@ -7,6 +7,7 @@ void registerBuiltinMeasurements(Registrar& r) {
   measurements::registerExtent(r);
   measurements::registerGranularTemperature(r);
   measurements::registerGridAverage(r);
+  measurements::registerPlaneFlux(r);
 }
 
 } // namespace vedo

@@ -13,5 +13,6 @@ void registerPlanePassage(Registrar& r);
 void registerExtent(Registrar& r);
 void registerGranularTemperature(Registrar& r);
 void registerGridAverage(Registrar& r);
+void registerPlaneFlux(Registrar& r);
 
 } // namespace vedo::measurements
