@@ -81,9 +81,6 @@ void VfunnelDischarge::bind(const Simulation& sim, const SourceLoc& at) {
   total_ = 0;
   for (std::size_t i = 0; i < sim.bodies.size(); ++i)
     if (mask_[sim.bodies.group[i]] && sim.bodies.x[i].z() >= outlet_) total_ += sim.bodies.mass[i];
-  if (!(total_ > 0))
-    throw InputError(groupsLoc_.line ? groupsLoc_ : at,
-                     "no body of the groups '" + groups_ + "' is above the outlet height");
 }
 
 std::vector<MeasurementColumn> VfunnelDischarge::columns() const {
@@ -98,10 +95,11 @@ void VfunnelDischarge::sample(const Simulation& sim, double* out) {
   const double gone = std::max(0.0, total_ - above);
   out[0] = above;
   out[1] = gone;
-  out[2] = gone / total_;
+  // An empty funnel (`vedo-sim check` binds before any body is made) has no fraction.
+  out[2] = total_ > 0 ? gone / total_ : kNaN;
   if (!t_.empty() && sim.time() <= t_.back()) return; // the end sample repeats the last output
   t_.push_back(sim.time());
-  discharged_.push_back(gone / total_);
+  discharged_.push_back(out[2]);
 }
 
 std::vector<SummaryValue> VfunnelDischarge::summary() const {
