@@ -45,7 +45,8 @@ struct Simulation::ThreadScratch {
   std::vector<Remote> remote;
   std::vector<SolveTotals> totals;
   std::vector<std::uint64_t> records;
-  std::vector<ContactSample> captured; // this step's contacts, when captured
+  std::vector<ContactSample> captured;  // this step's contacts, when captured
+  double detectTime = 0, solveTime = 0; // seconds inside detectors / solvers this step
   Scalar worst = 0;
   Index worstI = kNoIndex, worstJ = kNoIndex;
   Scalar exchanged = 0;
@@ -209,6 +210,7 @@ void Simulation::computeImpacts() {
     s->totals.assign(groups.size(), SolveTotals{});
     s->records.assign(groups.size(), 0);
     s->captured.clear();
+    s->detectTime = s->solveTime = 0;
     s->worst = 0;
     s->worstI = s->worstJ = kNoIndex;
     s->error = nullptr;
@@ -265,7 +267,10 @@ void Simulation::computeImpacts() {
         try {
           const std::size_t base = c * kChunk, cnt = std::min(kChunk, npairs - base);
           ContactBuffer buf(S.contacts.data(), kChunk * mp);
+          // Three clock reads per chunk of 256 pairs: < 1 % of the dense case.
+          const auto tDetect = Clock::now();
           G.detector->detect(ctx, G.pairs.data() + base, Index(base), cnt, buf);
+          S.detectTime += since(tDetect);
           Contact* rec = buf.data();
           const std::size_t nr = buf.size();
           const std::size_t s0 = base * mp, ns = cnt * mp;
@@ -284,7 +289,9 @@ void Simulation::computeImpacts() {
               G.live[sl] = 1;
             }
           }
+          const auto tSolve = Clock::now();
           G.solver->solve(ctx, rec, nr, G.state.data(), S.totals[g]);
+          S.solveTime += since(tSolve);
           if (ss > 0) {
             // Contacts that ended lose their history.
             for (std::size_t k = 0; k < ns; ++k)
@@ -352,6 +359,12 @@ void Simulation::computeImpacts() {
     }
   }
   for (auto& g : groups) dissipated_ += g.totals.dissipated;
+  // Per-thread means: with nt threads working side by side, the wall time
+  // each phase took.
+  for (int k = 0; k < nt; ++k) {
+    timers_.detect += scratch_[std::size_t(k)]->detectTime / nt;
+    timers_.solve += scratch_[std::size_t(k)]->solveTime / nt;
+  }
   if (capture) {
     captured_.clear();
     captured_.reserve([&] {

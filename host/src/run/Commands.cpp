@@ -168,8 +168,9 @@ int runCommand(const Options& o) {
                 double(sim.zoneLo().x()), double(sim.zoneLo().y()), double(sim.zoneLo().z()),
                 double(sim.zoneHi().x()), double(sim.zoneHi().y()), double(sim.zoneHi().z()),
                 (unsigned long long)sim.removedCount());
-  std::printf("  time: contacts %.4f s, motion %.4f s, neighbours %.4f s, output %.4f s\n",
-              tm.detectSolve, tm.motion, tm.neighbours, obs.outputSeconds);
+  std::printf("  time: contacts %.6f s (detection %.6f s, impact solving %.6f s), motion %.6f s, "
+              "neighbours %.6f s, output %.6f s\n",
+              tm.detectSolve, tm.detect, tm.solve, tm.motion, tm.neighbours, obs.outputSeconds);
   std::printf("  energy: kinetic %.6g J (rotational %.6g J), potential %.6g J, elastic %.6g J, "
               "dissipated %.6g J\n",
               double(e.kineticTranslational), double(e.kineticRotational), double(e.potential),

@@ -64,6 +64,9 @@ struct RelaxReport {
 
 struct StepTimers { // seconds, accumulated
   double detectSolve = 0, motion = 0, neighbours = 0;
+  // Parts of detectSolve spent inside the plugins' detectors and solvers
+  // (means over threads); the rest is the kernel's bookkeeping and scatter.
+  double detect = 0, solve = 0;
 };
 
 class Simulation {
