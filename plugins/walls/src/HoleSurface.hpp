@@ -8,15 +8,17 @@
 namespace vedo::walls {
 
 // The point of the hole's boundary (its wall, or its rim circle on a thin
-// plate) at angle `side` (+1: towards p, -1: diametrically opposite) in the
-// plane through the axis and p; rho is p's distance from the axis.
+// plate) on the side `side` of the axis (+1: towards p, -1: diametrically
+// opposite) in the plane through the axis and p; rho is p's distance from
+// the axis, halfT half the plate's thickness.
 inline SurfacePoint nearestOnHoleBoundary(const Vec3& p, Scalar rho, Scalar R, Scalar halfT,
                                           Scalar side) {
   const Vec3 e = radialDirection(p, rho);
   const Scalar beyond = std::max(std::abs(p.z()) - halfT, Scalar(0));
   const Scalar sz = p.z() < 0 ? -1.0 : 1.0;
   const Scalar radial = rho - side * R; // signed, along e
-  if (beyond == 0) return {std::abs(radial), (radial < 0 ? -1.0 : 1.0) * e, true};
+  // Within the thickness: the concave wall (a thin plate has only its rim).
+  if (beyond == 0) return {std::abs(radial), (radial < 0 ? -1.0 : 1.0) * e, halfT > 0};
   const Scalar dist = std::hypot(radial, beyond);
   // Past the faces: the rim circle is an edge, not the concave wall.
   return {dist, (radial * e + Vec3(0, 0, beyond * sz)) / dist, false};
