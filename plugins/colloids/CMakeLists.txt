@@ -8,5 +8,7 @@ vedo_add_plugin(colloids ENTRY src/Plugin.cpp
     src/Langevin.cpp
     src/Brownian.cpp
     src/Jkr.cpp
-    src/DlvoJkr.cpp)
+    src/DlvoJkr.cpp
+    src/Structure.cpp
+    src/Measurements.cpp)
 vedo_plugin_tests(colloids)

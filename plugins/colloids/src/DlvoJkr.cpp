@@ -87,7 +87,7 @@ DlvoJkr::Eval DlvoJkr::evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inCo
 }
 
 DlvoJkr::Eval DlvoJkr::evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact, Scalar fr,
-                                Scalar ur) const {
+                                Scalar ur, Scalar aGuess) const {
   Eval e;
   const Scalar h = -delta;
   if (inContact == 0 && h >= range_) return e;
@@ -110,7 +110,7 @@ DlvoJkr::Eval DlvoJkr::evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inCo
   if (delta >= 0) inContact = 1;
   if (inContact != 0 && delta > jkr.minOverlap()) {
     const Scalar u0 = uc + fc * hc_ + 0.5 * (f0 - fc) * hc_; // bridge at h = 0
-    e.a = jkr.contactRadius(delta);
+    e.a = jkr.contactRadius(delta, aGuess);
     e.force = jkr.force(e.a);
     e.energy = u0 + jkr.energy(e.a) - jkr.energy(jkr.a0());
     return e;
@@ -136,11 +136,12 @@ void DlvoJkr::solve(const InteractionContext& ctx, Contact* contacts, std::size_
   std::uint64_t active = 0;
   for (std::size_t k = 0; k < n; ++k) {
     Contact& c = contacts[k];
-    Scalar* st = state + std::size_t(c.slot) * 3;
+    Scalar* st = state + std::size_t(c.slot) * 4;
     Scalar& flag = st[0];
     const Scalar before = flag;
     const Scalar R1 = radius[c.i], R2 = radius[c.j];
-    Eval e = evaluate(c.overlap, R1, R2, flag, st[1], st[2]);
+    Eval e = evaluate(c.overlap, R1, R2, flag, st[1], st[2], st[3]);
+    st[3] = e.a;
     if (before != 0 && flag == 0) {
       // Neck broke: the energy stored in the neck beyond the bridge's is lost.
       Scalar reattach = 1;
@@ -152,8 +153,8 @@ void DlvoJkr::solve(const InteractionContext& ctx, Contact* contacts, std::size_
     if (e.a > 0 && damping_ > 0) {
       const Scalar imSum = invMass[c.i] + invMass[c.j];
       if (imSum > 0) {
-        const Jkr jkr(eStar_, W_, R1 * R2 / (R1 + R2));
-        const Scalar cn = 2 * damping_ * std::sqrt(jkr.stiffness(e.a) / imSum);
+        // Jkr::stiffness (the Hertzian 2 E* a), without building a Jkr.
+        const Scalar cn = 2 * damping_ * std::sqrt(2 * eStar_ * e.a / imSum);
         const Scalar vn = (v[c.i] - v[c.j]).dot(c.n); // > 0: separating
         fn -= cn * vn;
         dissipated += cn * vn * vn * ctx.dt;

@@ -31,8 +31,9 @@ public:
   // Per contact: [0] 1 while the JKR contact (and its neck) exists; [1], [2]
   // the DLVO force and energy at the range for this pair's radii, which shift
   // the law to vanish there (computed once in onCreate: they cost as much as
-  // the law itself and depend only on the radii).
-  unsigned stateSize() const override { return 3; }
+  // the law itself and depend only on the radii); [3] the JKR contact radius
+  // of the last step, where the next step's root search starts.
+  unsigned stateSize() const override { return 4; }
   Scalar maxGap() const override { return range_; }
   void onCreate(const InteractionContext& ctx, const Contact& c, Scalar* state) const override;
   void solve(const InteractionContext& ctx, Contact* contacts, std::size_t n, Scalar* state,
@@ -46,7 +47,8 @@ public:
   // The undamped law at overlap delta (negative: gap); updates the contact flag.
   Eval evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact) const;
   // The same with the shift (DLVO force fr and energy ur at the range) given.
-  Eval evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact, Scalar fr, Scalar ur) const;
+  Eval evaluate(Scalar delta, Scalar R1, Scalar R2, Scalar& inContact, Scalar fr, Scalar ur,
+                Scalar aGuess = 0) const;
 
   // Unshifted DLVO force and energy (van der Waals + double layer) at gap h.
   Scalar dlvoForce(Scalar h, Scalar R1, Scalar R2) const;

@@ -22,15 +22,19 @@ double Jkr::overlap(double a) const {
 
 double Jkr::energy(double a) const {
   // Integrating F(a) delta'(a) da term by term.
-  return 8 * eStar_ * std::pow(a, 5) / (15 * r_ * r_) -
-         4.0 / 3.0 * std::sqrt(2 * kPi * w_ * eStar_) * std::pow(a, 3.5) / r_ + kPi * w_ * a * a;
+  // Powers by multiplication: std::pow was most of a contact's cost.
+  const double a2 = a * a, a3 = a2 * a;
+  return 8 * eStar_ * a3 * a2 / (15 * r_ * r_) -
+         4.0 / 3.0 * std::sqrt(2 * kPi * w_ * eStar_) * a3 * std::sqrt(a) / r_ + kPi * w_ * a2;
 }
 
-double Jkr::contactRadius(double delta) const {
+double Jkr::contactRadius(double delta, double guess) const {
   if (!(delta > minOverlap())) return aMin_;
   // delta(a) is convex and increasing for a > aMin, so Newton started to the
-  // right of the root converges monotonically from above.
-  double a = std::max(std::sqrt(r_ * std::max(delta, 0.0)), a0_);
+  // right of the root converges monotonically from above. A contact's radius
+  // of the previous step is such a start (or one doubling from it), a few
+  // iterations from the root instead of a dozen.
+  double a = guess > aMin_ ? guess : std::max(std::sqrt(r_ * std::max(delta, 0.0)), a0_);
   while (overlap(a) < delta) a *= 2;
   for (int it = 0; it < 60; ++it) {
     const double f = overlap(a) - delta;

@@ -23,8 +23,9 @@ public:
   // where the exact JKR slope is not (at aMin).
   double stiffness(double a) const { return 2 * eStar_ * a; }
 
-  // Contact radius on the stable branch for an overlap >= minOverlap().
-  double contactRadius(double delta) const;
+  // Contact radius on the stable branch for an overlap >= minOverlap();
+  // `guess` (e.g. the previous step's radius; 0: none) only speeds it up.
+  double contactRadius(double delta, double guess = 0) const;
   double aMin() const { return aMin_; }
   double minOverlap() const { return overlap(aMin_); }
   double a0() const { return a0_; } // zero overlap, where contact is made

@@ -2,6 +2,7 @@
 #include "Brownian.hpp"
 #include "DlvoJkr.hpp"
 #include "Langevin.hpp"
+#include "Measurements.hpp"
 
 namespace vedo::colloids {
 
@@ -24,6 +25,7 @@ void registerAll(Registrar& r) {
       "colloidal DLVO (exact Hamaker sphere-sphere van der Waals + constant-potential double "
       "layer) beyond a cut-off gap, JKR adhesive elastic contact at touch",
       DlvoJkr::specs()));
+  registerMeasurements(r);
 }
 
 } // namespace vedo::colloids

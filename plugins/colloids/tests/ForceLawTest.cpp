@@ -88,6 +88,17 @@ TEST_CASE("JKR: zero-overlap radius, neck and pull-off force 3/2 pi W R*", "[jkr
   CHECK(dU / dd == Approx(j.force(a)).epsilon(1e-6));
 }
 
+TEST_CASE("JKR contact radius: a warm start (the solver's previous radius) finds the same root",
+          "[jkr]") {
+  const Jkr jkr(380e9 / (2 * (1 - 0.22 * 0.22)), 0.036, 1e-7);
+  for (double delta : {0.9 * jkr.minOverlap(), 0.0, 1e-10, 1e-9})
+    for (double guess : {jkr.aMin() * 1.01, jkr.a0(), 3 * jkr.a0()}) {
+      const double a = jkr.contactRadius(delta);
+      CHECK(jkr.overlap(a) == Approx(delta).margin(1e-12 * jkr.a0()));
+      CHECK(jkr.contactRadius(delta, guess) == Approx(a).epsilon(1e-12));
+    }
+}
+
 TEST_CASE("dlvo-jkr pull-off: pulling a contact apart needs 3/2 pi W R* within 1 %", "[jkr]") {
   const DlvoJkr law = coltest::make<DlvoJkr>(coltest::alumina(0.056));
   const double R1 = 0.275e-6, R2 = 0.175e-6, Rs = R1 * R2 / (R1 + R2);
