@@ -68,3 +68,9 @@ interactions:
   - between: [particles, walls]
     solver: hertz-mindlin
     params: {youngs_modulus: 3.8e8, poisson_ratio: 0.22, restitution: 0.3, friction: 0}
+# Sedimentation progress (fraction in the sediment, its packing and
+# thickness, the mean distance from the centrifugal wall at x = 0) and
+# cluster statistics, stored under /measurements and printed after the run.
+measurements:
+  sediment: {type: colloid-sediment, group: particles, wall_point: [0, 0, 0], direction: [-1, 0, 0]}
+  clusters: {type: colloid-clusters, group: particles}
