@@ -16,6 +16,7 @@ add_library(vedo-sdk SHARED
   src/ZoneOfInterest.cpp
   src/Relaxation.cpp
   src/ExplicitMediator.cpp
+  src/Checkpoint.cpp
   src/measurements/Lookup.cpp
   src/measurements/Builtins.cpp
   src/measurements/PlanePassage.cpp

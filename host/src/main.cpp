@@ -12,6 +12,7 @@ namespace {
 
 const char* kUsage =
     "usage: vedo-sim run [options] SCENARIO.yaml     simulate; writes HDF5 + XDMF\n"
+    "       vedo-sim run [options] --restart FILE.h5 continue a run from its last checkpoint\n"
     "       vedo-sim check [options] SCENARIO.yaml   validate a scenario without running it\n"
     "       vedo-sim plugins [options]               list plugins, what they register, parameters\n"
     "options:\n"
@@ -20,6 +21,9 @@ const char* kUsage =
     "  --progress MODE       auto (default: a live line on a terminal), always, never\n"
     "  --quiet               no progress, no banner\n"
     "  --plugin-order A,B,C  load plugins in this order instead of the scenario's\n"
+    "  --restart FILE        continue the run of FILE (written with output: {checkpoint: true});\n"
+    "                        the output defaults to <FILE>-restart.h5\n"
+    "  --restart-frame K     restart from frame K of FILE instead of its last restart point\n"
     "environment: VEDO_PLUGIN_PATH (colon-separated folders), OMP_NUM_THREADS\n";
 
 int usage(const std::string& why) {
@@ -63,6 +67,14 @@ int main(int argc, char** argv) {
           if (c > p) o.pluginOrder.push_back(list.substr(p, c - p));
           p = c + 1;
         }
+      } else if (a == "--restart") {
+        o.restart = value("a result file");
+      } else if (a == "--restart-frame") {
+        const std::string frame = value("a frame number");
+        char* end = nullptr;
+        o.restartFrame = std::strtoll(frame.c_str(), &end, 10);
+        if (frame.empty() || *end != '\0' || o.restartFrame < 0)
+          return usage("--restart-frame takes a frame number >= 0, not '" + frame + "'");
       } else if (a == "--quiet") {
         o.quiet = true;
       } else if (!a.empty() && a[0] == '-') {
@@ -83,7 +95,10 @@ int main(int argc, char** argv) {
     if (o.command != "run" && o.command != "check")
       return usage("unknown command '" + o.command + "'; " +
                    vedo::suggest(o.command, {"run", "check", "plugins"}));
-    if (o.scenario.empty()) return usage(o.command + " needs a scenario file");
+    if (!o.restart.empty() && (o.command != "run" || !o.scenario.empty()))
+      return usage("--restart goes with run and no scenario file (the file holds its scenario)");
+    if (o.restart.empty() && o.restartFrame >= 0) return usage("--restart-frame needs --restart");
+    if (o.scenario.empty() && o.restart.empty()) return usage(o.command + " needs a scenario file");
     return o.command == "run" ? runCommand(o) : checkCommand(o);
   } catch (const vedo::InputError& e) {
     std::fprintf(stderr, "vedo-sim: error: %s\n", e.what());

@@ -148,9 +148,9 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
       throw InputError(m.densityLoc, "density of model '" + m.name + "' must be >= 0 kg/m^3");
     mi.mass = mi.mp.finite ? m.density * mi.mp.volume : 0;
     if (!(m.densityFactor > 0) || !std::isfinite(m.densityFactor))
-      throw InputError(m.densityFactorLoc,
-                       "density_factor of model '" + m.name + "' must be > 0 (got " +
-                           std::to_string(m.densityFactor) + ")");
+      throw InputError(m.densityFactorLoc, "density_factor of model '" + m.name +
+                                               "' must be > 0 (got " +
+                                               std::to_string(m.densityFactor) + ")");
     if (mi.responds && !(mi.mass > 0))
       throw InputError(m.loc, "model '" + m.name + "' has behavior '" + m.behavior +
                                   "', which responds to forces, so it needs a finite mass: " +
@@ -375,6 +375,7 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   bool contacts = sys.outputContacts;
   for (const auto& m : a.measurements) contacts = contacts || m.measurement->needsContacts();
   sim.setContactCapture(contacts);
+  sim.setCheckpointing(sys.outputCheckpoint);
   return a;
 }
 

@@ -75,7 +75,15 @@ std::vector<Index> BroadPhase::mortonOrder(const BodyStore& b) const {
     rmax = std::max(rmax, b.radius[k]);
   }
   const Scalar cell = std::max<Scalar>(2 * rmax, 1e-300);
-  std::vector<std::pair<std::uint64_t, Index>> key(n);
+  // (code, id): ties (bodies in one Morton cell) go by id, so the order is a
+  // function of positions and ids alone, not of the order before; a run
+  // restored from a checkpoint re-sorts into exactly the same order.
+  struct Key {
+    std::uint64_t code;
+    BodyId id;
+    Index k;
+  };
+  std::vector<Key> key(n);
   for (std::size_t k = 0; k < n; ++k) {
     std::uint64_t code = ~std::uint64_t(0); // large and unbounded bodies go last
     if (std::isfinite(b.radius[k]) && b.radius[k] <= largeLimit_ && b.x[k].allFinite()) {
@@ -83,12 +91,13 @@ std::vector<Index> BroadPhase::mortonOrder(const BodyStore& b) const {
       code = spread(std::uint64_t(c.x())) | spread(std::uint64_t(c.y())) << 1 |
              spread(std::uint64_t(c.z())) << 2;
     }
-    key[k] = {code, Index(k)};
+    key[k] = {code, b.id[k], Index(k)};
   }
-  std::stable_sort(key.begin(), key.end(),
-                   [](const auto& a, const auto& c) { return a.first < c.first; });
+  std::sort(key.begin(), key.end(), [](const Key& a, const Key& c) {
+    return a.code < c.code || (a.code == c.code && a.id < c.id);
+  });
   std::vector<Index> perm(n);
-  for (std::size_t k = 0; k < n; ++k) perm[k] = key[k].second;
+  for (std::size_t k = 0; k < n; ++k) perm[k] = key[k].k;
   return perm;
 }
 

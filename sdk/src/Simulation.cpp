@@ -114,42 +114,52 @@ void Simulation::initialize() {
   computeImpacts();
 }
 
-void Simulation::refreshNeighbours(bool force) {
+GroupHistory Simulation::collectHistory(std::size_t g) const {
+  const InteractionGroup& G = groups[g];
+  GroupHistory h;
+  const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
+  h.width = block + G.maxPoints;
+  std::vector<std::pair<std::uint64_t, std::size_t>> live; // key, pair
+  for (std::size_t p = 0; p < G.pairs.size(); ++p) {
+    bool any = false;
+    for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
+    if (any) live.push_back({pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]), p});
+  }
+  std::sort(live.begin(), live.end());
+  h.keys.reserve(live.size());
+  h.rows.reserve(live.size() * h.width);
+  for (const auto& [key, p] : live) {
+    h.keys.push_back(key);
+    h.rows.insert(h.rows.end(), G.state.begin() + std::ptrdiff_t(p * block),
+                  G.state.begin() + std::ptrdiff_t((p + 1) * block));
+    for (unsigned m = 0; m < G.maxPoints; ++m) h.rows.push_back(G.live[p * G.maxPoints + m]);
+  }
+  return h;
+}
+
+void Simulation::refreshNeighbours(bool force, bool sort) {
   if (!force && !broad_.moved(bodies)) return;
   const auto t0 = Clock::now();
   checkHealth();
   // Carry contact history across the rebuild, keyed by the pair of body ids
   // (indices change when bodies are re-sorted): the live contacts are saved
-  // as a sorted table that the new pairs look up by binary search.
-  struct Carried {
-    std::uint64_t key;
-    std::size_t at;
-  };
-  std::vector<std::vector<Carried>> carried(groups.size());
-  std::vector<std::vector<Scalar>> oldState(groups.size());
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    InteractionGroup& G = groups[g];
-    if (G.bonded || G.stateSize == 0) continue;
-    const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
-    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
-      bool any = false;
-      for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
-      if (!any) continue;
-      const std::size_t at = oldState[g].size();
-      oldState[g].insert(oldState[g].end(), G.state.begin() + std::ptrdiff_t(p * block),
-                         G.state.begin() + std::ptrdiff_t((p + 1) * block));
-      for (unsigned m = 0; m < G.maxPoints; ++m) oldState[g].push_back(G.live[p * G.maxPoints + m]);
-      carried[g].push_back({pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]), at});
-    }
-    std::sort(carried[g].begin(), carried[g].end(),
-              [](const Carried& a, const Carried& b) { return a.key < b.key; });
+  // as a table sorted by key that the new pairs look up by binary search.
+  // After a restore the table comes from the checkpoint.
+  std::vector<GroupHistory> carried(groups.size());
+  if (restored_) {
+    carried = std::move(pendingHistory_);
+    pendingHistory_.clear();
+    restored_ = false;
+  } else {
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      if (!groups[g].bonded && groups[g].stateSize > 0) carried[g] = collectHistory(g);
   }
 
   // Bodies that left the zone of interest go now, while indices are being
   // remade anyway (their history above is keyed by ids, so it is unaffected).
   removeOutsideZone();
   broad_.wrap(bodies);
-  if (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0) {
+  if (sort || (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0)) {
     bodies.permute(broad_.mortonOrder(bodies));
     rebuildIdMap();
   }
@@ -177,17 +187,17 @@ void Simulation::refreshNeighbours(bool force) {
     const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
     G.state.assign(G.pairs.size() * block, 0.0);
     G.live.assign(G.slots(), 0);
-    if (G.stateSize == 0 || carried[g].empty()) continue;
-    const auto& table = carried[g];
+    if (G.stateSize == 0 || carried[g].keys.empty()) continue;
+    const auto& keys = carried[g].keys;
+    const std::size_t width = carried[g].width;
     const std::int64_t np = std::int64_t(G.pairs.size());
 #pragma omp parallel for schedule(static) if (np > 8192)
     for (std::int64_t p = 0; p < np; ++p) {
       const std::uint64_t key =
           pairKey(bodies.id[G.pairs[std::size_t(p)].i], bodies.id[G.pairs[std::size_t(p)].j]);
-      auto it = std::lower_bound(table.begin(), table.end(), key,
-                                 [](const Carried& c, std::uint64_t k) { return c.key < k; });
-      if (it == table.end() || it->key != key) continue;
-      const Scalar* src = oldState[g].data() + it->at;
+      auto it = std::lower_bound(keys.begin(), keys.end(), key);
+      if (it == keys.end() || *it != key) continue;
+      const Scalar* src = carried[g].rows.data() + std::size_t(it - keys.begin()) * width;
       std::copy(src, src + block, G.state.begin() + std::ptrdiff_t(std::size_t(p) * block));
       for (unsigned m = 0; m < G.maxPoints; ++m)
         G.live[std::size_t(p) * G.maxPoints + m] = std::uint8_t(src[block + m]);
@@ -443,6 +453,9 @@ void Simulation::moveBodies(Half half) {
     exchanged += sum;
   }
   exchanged_ += exchanged;
+  // Until the second half kick the velocities are half a step behind (the
+  // zone of interest books a removed body's energy at the full step).
+  midStep_ = half != Half::Second;
   timers_.motion += since(t0);
 }
 
@@ -462,10 +475,12 @@ void Simulation::advance(std::uint64_t n) {
 // computed at the new positions; the second half kick completes the move
 // (done by the caller, possibly fused with the next round's first half).
 void Simulation::round(bool fusedStart) {
+  // Leaving a checkpointed state: rebuild and sort as a restored run will.
+  const bool canonical = isCheckpointStep();
   moveBodies(fusedStart ? Half::SecondThenFirst : Half::First);
   t_ = Scalar(step_ + 1) * dt_;
   ++step_;
-  refreshNeighbours(false);
+  refreshNeighbours(canonical, canonical);
   computeImpacts();
   if (worstOverlap_ > maxOverlapRatio_) {
     // Complete the step so that the reported state is consistent.

@@ -1,6 +1,8 @@
 #include "output/H5File.hpp"
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace vedo::host::h5 {
 
@@ -216,6 +218,22 @@ void Dataset::writeRowsRaw(hsize_t first, hsize_t count, hid_t memType, const vo
         "H5Sselect_hyperslab " + name_);
   Id mem = simpleSpace(n);
   check(H5Dwrite(id(), memType, mem.get(), file.get(), H5P_DEFAULT, data), "H5Dwrite " + name_);
+}
+
+void Dataset::readRowsRaw(hsize_t first, hsize_t count, hid_t memType, void* data) const {
+  quiet();
+  auto d = dims();
+  if (first + count > d.at(0))
+    throw std::runtime_error("H5Dread " + name_ + ": rows " + std::to_string(first) + ".." +
+                             std::to_string(first + count) + " beyond " + std::to_string(d[0]));
+  std::vector<hsize_t> start(d.size(), 0), n = d;
+  start.at(0) = first;
+  n[0] = count;
+  Id file(check(H5Dget_space(id()), "H5Dget_space " + name_), H5Sclose);
+  check(H5Sselect_hyperslab(file.get(), H5S_SELECT_SET, start.data(), nullptr, n.data(), nullptr),
+        "H5Sselect_hyperslab " + name_);
+  Id mem = simpleSpace(n);
+  check(H5Dread(id(), memType, mem.get(), file.get(), H5P_DEFAULT, data), "H5Dread " + name_);
 }
 
 void Dataset::writeAll(hid_t memType, const void* data) {

@@ -139,10 +139,20 @@ public:
     if (!out.empty()) readAll(nativeType<T>(), out.data());
     return out;
   }
+  // Rows [first, first + count) of the first dimension, all of the others.
+  template <class T> std::vector<T> readRows(hsize_t first, hsize_t count) const {
+    std::size_t per = 1;
+    const auto d = dims();
+    for (std::size_t k = 1; k < d.size(); ++k) per *= std::size_t(d[k]);
+    std::vector<T> out(std::size_t(count) * per);
+    if (!out.empty()) readRowsRaw(first, count, nativeType<T>(), out.data());
+    return out;
+  }
   std::vector<std::string> readStrings() const;
   std::size_t elements() const;
 
 private:
+  void readRowsRaw(hsize_t first, hsize_t count, hid_t memType, void* data) const;
   void writeRowsRaw(hsize_t first, hsize_t count, hid_t memType, const void* data);
   void writeAll(hid_t memType, const void* data);
   void readAll(hid_t memType, void* data) const;

@@ -17,6 +17,7 @@
 //             rows [M, 2] i64 (rows of /frames/*), body_ids [M, 2] u64,
 //             group u32, point, normal, force [M, 3] f64 (force on the
 //             first body), overlap [M]; sidecar <basename>-contacts.xmf
+//   /checkpoint (with system.output.checkpoint): see CheckpointWriter.hpp
 //   /measurements/<name>   (one group per scenario measurement; attribute
 //             type; its summary values as double attributes, set on close)
 //             [T] time and one dataset per column, attribute unit
@@ -123,7 +124,7 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
   try {
     writeMeta(sim, pluginsDescription);
     writeStatic(sim);
-    createSeries();
+    createSeries(sim);
     contacts_ = sim.capturesContacts();
     if (contacts_) createContacts();
     file_.flush();
@@ -223,7 +224,7 @@ void ResultWriter::writeStatic(const Simulation& sim) {
   }
 }
 
-void ResultWriter::createSeries() {
+void ResultWriter::createSeries(const Simulation& sim) {
   h5::Group series = file_.createGroup("series");
   for (const SeriesSpec& s : kSeries) {
     h5::Dataset d = s.integer ? series.createExtendible<std::uint64_t>(s.name, {}, {kSeriesChunk})
@@ -240,6 +241,8 @@ void ResultWriter::createSeries() {
   const hsize_t rows = std::max<hsize_t>(1, std::min<hsize_t>(n_, kFrameChunkRows));
   // One frame per chunk: a frame is written once and never rewritten, and a
   // reader of one step touches only that step's chunks.
+  if (sim.checkpointing())
+    checkpoint_ = std::make_unique<CheckpointWriter>(file_, sim, n_, c, rows);
   position_ = frames.createExtendible<double>("position", {n_, 3}, {1, rows, 3}, c);
   velocity_ = frames.createExtendible<double>("velocity", {n_, 3}, {1, rows, 3}, c);
   angularVelocity_ = frames.createExtendible<double>("angular_velocity", {n_, 3}, {1, rows, 3}, c);
@@ -455,6 +458,7 @@ void ResultWriter::write(const Simulation& sim) {
     }
     orientation_.writeRows(t, 1, buf4_.data());
     if (contacts_) writeContacts(sim, t);
+    if (checkpoint_) checkpoint_->write(sim, t, rowIndex_);
   } catch (...) {
     rollback(t);
     throw;
@@ -476,6 +480,7 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
     }
     for (MeasurementOut& m : measurements_)
       for (h5::Dataset& d : m.columns) d.resize(frames);
+    if (checkpoint_) checkpoint_->rollback(frames);
     if (contacts_) {
       cOffset_.resize(frames);
       cCount_.resize(frames);
@@ -504,6 +509,7 @@ void ResultWriter::flush() {
 // Before the file: closing it (H5F_CLOSE_STRONG) would invalidate their ids.
 void ResultWriter::releaseDatasets() {
   series_.clear();
+  if (checkpoint_) checkpoint_->release();
   measurements_.clear();
   for (h5::Dataset* d :
        {&cOffset_, &cCount_, &cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})

@@ -8,12 +8,14 @@
 // readable if the process is killed or a later write fails.
 #pragma once
 
+#include "output/CheckpointWriter.hpp"
 #include "output/H5File.hpp"
 #include "output/Xdmf.hpp"
 #include "vedo/Measurement.hpp"
 #include "vedo/Types.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,7 +54,7 @@ public:
 private:
   void writeMeta(const vedo::Simulation& sim, const std::string& plugins);
   void writeStatic(const vedo::Simulation& sim);
-  void createSeries();
+  void createSeries(const vedo::Simulation& sim);
   // rowIndex_[r] = body index holding the r-th smallest id, now.
   void mapRows(const vedo::Simulation& sim);
   void rollback(std::uint64_t frames) noexcept;
@@ -92,6 +94,8 @@ private:
   std::vector<std::uint32_t> cGroupBuf_;
   std::vector<double> cPointBuf_, cNormalBuf_, cForceBuf_, cOverlapBuf_;
   std::size_t rowOf(vedo::BodyId id) const;
+
+  std::unique_ptr<CheckpointWriter> checkpoint_; // with system.output.checkpoint
   void writeSummaries();
 
   std::vector<Index> rowIndex_;

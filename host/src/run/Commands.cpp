@@ -3,6 +3,7 @@
 #include "output/ResultWriter.hpp"
 #include "plugins/PluginLoader.hpp"
 #include "run/Progress.hpp"
+#include "run/Restart.hpp"
 #include "scenario/ScenarioReader.hpp"
 
 #include "vedo/Assembler.hpp"
@@ -27,16 +28,19 @@ extern "C" void onSignal(int) {
   gInterrupt.store(1);
 }
 
-// Loads the scenario's plugins (in its order) after the kernel built-ins.
-void loadScenarioPlugins(const Options& o, Registry& reg, PluginLoader& loader) {
+// Loads the scenario's plugins (in its order) after the kernel built-ins;
+// `text` is the scenario's text when it does not come from o.scenario (a restart).
+void loadScenarioPlugins(const Options& o, Registry& reg, PluginLoader& loader,
+                         const std::string& scenarioPath, const std::string* text = nullptr) {
   registerBuiltins(reg);
   for (const auto& d : o.pluginDirs) loader.addSearchDir(d);
-  std::vector<PluginEntry> entries = readPluginEntries(o.scenario);
+  std::vector<PluginEntry> entries =
+      text ? readPluginEntriesText(*text, scenarioPath) : readPluginEntries(scenarioPath);
   if (!o.pluginOrder.empty()) {
     entries.clear();
     for (const auto& n : o.pluginOrder) entries.push_back({n, SourceLoc{"--plugin-order", 0, 0}});
   }
-  const std::string base = fs::path(o.scenario).parent_path().string();
+  const std::string base = fs::path(scenarioPath).parent_path().string();
   for (const auto& e : entries) {
     try {
       loader.load(e.name, e.loc, base);
@@ -88,6 +92,10 @@ void printMeasurements(const std::vector<NamedMeasurement>& ms) {
 
 std::string defaultOutput(const Options& o, const DOWorld& w) {
   if (!o.output.empty()) return o.output;
+  if (!o.restart.empty()) {
+    const fs::path p(o.restart);
+    return (p.parent_path() / (p.stem().string() + "-restart.h5")).string();
+  }
   if (!w.system.outputFile.empty()) return w.system.outputFile;
   return fs::path(o.scenario).stem().string() + ".h5";
 }
@@ -97,12 +105,34 @@ std::string defaultOutput(const Options& o, const DOWorld& w) {
 int runCommand(const Options& o) {
   Registry reg;
   PluginLoader loader(reg);
-  loadScenarioPlugins(o, reg, loader);
-  DOWorld world = readScenario(o.scenario, reg);
+  DOWorld world;
+  RestartSource restart;
+  if (o.restart.empty()) {
+    loadScenarioPlugins(o, reg, loader, o.scenario);
+    world = readScenario(o.scenario, reg);
+  } else {
+    // The scenario as the run had it (embedded in the file); data files it
+    // names are relative to where it was read from.
+    restart = readRestartSource(o.restart);
+    loadScenarioPlugins(o, reg, loader, restart.scenarioFile, &restart.scenarioText);
+    const std::string dir = fs::path(restart.scenarioFile).parent_path().string();
+    world =
+        readScenarioText(restart.scenarioText, restart.scenarioFile, dir.empty() ? "." : dir, reg);
+  }
   Assembly a = assemble(world, reg);
   std::vector<DOStatus>().swap(world.bodies); // the BodyStore holds them now
   Simulation& sim = *a.simulation;
+  if (!o.restart.empty()) {
+    const std::uint64_t frame = restoreCheckpoint(sim, o.restart, o.restartFrame);
+    if (!o.quiet)
+      std::fprintf(stderr, "vedo-sim: restarting from frame %llu of %s (step %llu, t = %g s)\n",
+                   (unsigned long long)frame, o.restart.c_str(),
+                   (unsigned long long)sim.stepIndex(), double(sim.time()));
+  }
   const std::string out = defaultOutput(o, world);
+  if (!o.restart.empty() && fs::exists(out) && fs::equivalent(out, o.restart))
+    throw InputError(SourceLoc{o.restart, 0, 0},
+                     "a restart cannot write into the file it restarts from; give --output");
   ResultWriter writer(out, sim, loader.describe());
   for (auto& m : a.measurements) writer.addMeasurement(m.name, m.type, *m.measurement);
   Progress progress(o.quiet                  ? ProgressMode::Never
@@ -183,7 +213,7 @@ int runCommand(const Options& o) {
 int checkCommand(const Options& o) {
   Registry reg;
   PluginLoader loader(reg);
-  loadScenarioPlugins(o, reg, loader);
+  loadScenarioPlugins(o, reg, loader, o.scenario);
   DOWorld world = readScenario(o.scenario, reg);
   validate(world, reg);
   std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n",

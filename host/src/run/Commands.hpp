@@ -14,6 +14,8 @@ struct Options {
   std::string progress = "auto";
   bool quiet = false;
   std::vector<std::string> pluginOrder; // (tests) reorder the scenario's plugin list
+  std::string restart;                  // continue the run of this result file
+  long long restartFrame = -1;          // its frame; -1: the last restart point
 };
 
 // Exit codes.

@@ -49,7 +49,11 @@ std::vector<std::string> readPlugins(const Entry& e) {
 } // namespace scenario
 
 std::vector<PluginEntry> readPluginEntries(const std::string& path) {
-  const YAML::Node root = parseYaml(readText(path), path);
+  return readPluginEntriesText(readText(path), path);
+}
+
+std::vector<PluginEntry> readPluginEntriesText(const std::string& text, const std::string& path) {
+  const YAML::Node root = parseYaml(text, path);
   const Entry rootE = rootEntry(root, path);
   const MapView top(topLevel(root, rootE), {}); // other keys: checked by the full read
   if (const Entry* p = top.find("plugins")) return readPluginItems(*p);

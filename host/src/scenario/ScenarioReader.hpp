@@ -21,6 +21,8 @@ struct PluginEntry {
   SourceLoc loc;
 };
 std::vector<PluginEntry> readPluginEntries(const std::string& path);
+// The same from a scenario's text (a result file embeds it), named `path` in messages.
+std::vector<PluginEntry> readPluginEntriesText(const std::string& text, const std::string& path);
 
 DOWorld readScenario(const std::string& path, const Registry& registry);
 

@@ -32,16 +32,18 @@ FieldSpec readField(const Entry& item) {
 }
 
 void readOutput(SystemParameter& s, const Entry& e) {
-  const MapView m(e, {"file", "every", "contacts"},
-                  "{file: name.h5, every: seconds, contacts: true|false}");
+  const MapView m(e, {"file", "every", "contacts", "checkpoint"},
+                  "{file: name.h5, every: seconds, contacts: true|false, checkpoint: true|false}");
   s.outputLoc = e.loc;
   if (const Entry* f = m.find("file")) s.outputFile = text(*f, "a file name");
   if (const Entry* ev = m.find("every")) s.outputEvery = positive(*ev, "simulated seconds");
-  if (const Entry* c = m.find("contacts")) {
-    const std::string v = text(*c, "true or false");
-    if (v != "true" && v != "false") expected(*c, "true or false");
-    s.outputContacts = v == "true";
-  }
+  const auto flag = [](const Entry& c) {
+    const std::string v = text(c, "true or false");
+    if (v != "true" && v != "false") expected(c, "true or false");
+    return v == "true";
+  };
+  if (const Entry* c = m.find("contacts")) s.outputContacts = flag(*c);
+  if (const Entry* c = m.find("checkpoint")) s.outputCheckpoint = flag(*c);
 }
 
 void readMediator(Context& c, const Entry& e) {

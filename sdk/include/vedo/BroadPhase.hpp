@@ -46,6 +46,7 @@ public:
 
   const std::vector<Vec3>& images() const { return images_; }
   std::uint64_t rebuilds() const { return rebuilds_; }
+  void setRebuilds(std::uint64_t n) { rebuilds_ = n; } // restart: the sort cadence goes on
   // Image index for a shift of (sx, sy, sz) periodic cells, each in {-1,0,1}.
   std::uint32_t imageIndex(int sx, int sy, int sz) const;
   // The image of xj nearest to xi (bonds across a periodic boundary).

@@ -20,8 +20,9 @@ struct SystemParameter {
   Scalar dt = 0;
   Scalar endTime = 0;
   std::string outputFile;
-  Scalar outputEvery = 0; // simulated seconds between outputs
-  bool outputContacts = false; // write the contact network at every output
+  Scalar outputEvery = 0;        // simulated seconds between outputs
+  bool outputContacts = false;   // write the contact network at every output
+  bool outputCheckpoint = false; // every output is a restart point
   std::vector<FieldSpec> fields;
   std::string mediator = "explicit";
   RawParams mediatorParams;

@@ -62,6 +62,25 @@ struct RelaxReport {
   Scalar target = 0;
 };
 
+// The contact history of one interaction group, by body ids, as a checkpoint
+// holds it: for searched groups one row per live pair, sorted by
+// pairKey(id_i, id_j); for bonded groups one row per bond, in bond order.
+// A row is the pair's state block (maxPoints x stateSize) then its
+// maxPoints live flags (0 or 1).
+struct GroupHistory {
+  std::vector<std::uint64_t> keys; // empty for bonded groups
+  std::vector<Scalar> rows;
+  std::size_t width = 0;
+};
+
+// What a checkpoint holds besides the body arrays (Checkpoint.cpp).
+struct RunCounters {
+  Scalar time = 0;
+  std::uint64_t step = 0;
+  Scalar dissipated = 0, exchanged = 0;
+  std::uint64_t rebuilds = 0, removed = 0;
+};
+
 struct StepTimers { // seconds, accumulated
   double detectSolve = 0, motion = 0, neighbours = 0;
   // Parts of detectSolve spent inside the plugins' detectors and solvers
@@ -131,8 +150,28 @@ public:
   const std::vector<ContactSample>& capturedContacts() const { return captured_; }
   std::uint64_t capturedStep() const { return capturedStep_; }
 
-  // Rebuilds neighbour lists now (or only if bodies moved far enough).
-  void refreshNeighbours(bool force);
+  // Rebuilds neighbour lists now (or only if bodies moved far enough);
+  // `sort` re-sorts the bodies in Morton order whatever sort_every says.
+  void refreshNeighbours(bool force, bool sort = false);
+
+  // Checkpoints (Checkpoint.cpp). With checkpointing on, the round after
+  // every output step starts with a full rebuild and Morton sort, whose
+  // result depends only on positions and ids (ties go by id): a run
+  // restored from an output frame (bodies, forces, history by ids, counters)
+  // then takes the same steps, bit for bit, as the run that wrote it.
+  void setCheckpointing(bool on) { checkpointing_ = on; }
+  bool checkpointing() const { return checkpointing_; }
+  bool isCheckpointStep() const {
+    return checkpointing_ && (step_ % outEvery_ == 0 || step_ == nSteps_);
+  }
+  std::vector<GroupHistory> history() const;
+  RunCounters counters() const;
+  // Continue from a checkpoint: the body arrays (x, v, q, w, f, t, x0) are
+  // already set by the caller, by id; bodies to drop (removed by the zone of
+  // interest before the checkpoint) are listed. Throws Error if the history
+  // does not fit the interaction groups.
+  void restore(const RunCounters& c, std::vector<GroupHistory> history,
+               const std::vector<BodyId>& removed);
 
   // Zone of interest (ZoneOfInterest.cpp): bodies that respond to forces
   // and whose centre leaves the box [lo, hi] are removed at the next
@@ -165,6 +204,8 @@ private:
   void keepContacts(const Contact* rec, std::size_t n, std::uint32_t group,
                     std::vector<ContactSample>& out) const;
   std::size_t removeOutsideZone();
+  // Live contact history of searched group g, sorted by id-pair key.
+  GroupHistory collectHistory(std::size_t g) const;
 
   BroadPhase broad_;
   Scalar t_ = 0, dt_ = 0;
@@ -181,9 +222,15 @@ private:
   std::vector<ContactSample> captured_;
   std::uint64_t capturedStep_ = ~std::uint64_t(0);
   bool zone_ = false;
+  bool midStep_ = false; // between the first and the second half of a step
   Vec3 zoneLo_ = Vec3::Zero(), zoneHi_ = Vec3::Zero();
   std::uint64_t removed_ = 0;
   RelaxReport relax_;
+  bool checkpointing_ = false;
+  // Set by restore(): the history the next rebuild starts from instead of
+  // the (absent) pair lists.
+  std::vector<GroupHistory> pendingHistory_;
+  bool restored_ = false;
   struct ThreadScratch;
   std::vector<std::unique_ptr<ThreadScratch>> scratch_;
 };

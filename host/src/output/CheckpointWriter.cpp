@@ -1,0 +1,107 @@
+#include "output/CheckpointWriter.hpp"
+
+#include "vedo/Simulation.hpp"
+
+#include <limits>
+
+namespace vedo::host {
+
+namespace {
+constexpr hsize_t kRowsChunk = 1024;
+}
+
+CheckpointWriter::CheckpointWriter(h5::Location& file, const Simulation& sim, std::uint64_t bodies,
+                                   const h5::Compression& c, hsize_t chunkRows)
+    : n_(bodies) {
+  h5::Group cp = file.createGroup("checkpoint");
+  cp.setAttribute("description", "restart state: vedo-sim run --restart FILE");
+  valid_ = cp.createExtendible<std::uint8_t>("valid", {}, {kRowsChunk});
+  counters_ = cp.createExtendible<double>("counters", {6}, {kRowsChunk, 6});
+  counters_.setAttribute("columns", std::vector<std::string>{"time", "step", "dissipated",
+                                                             "exchanged", "rebuilds", "removed"});
+  force_ = cp.createExtendible<double>("force", {n_, 3}, {1, chunkRows, 3}, c);
+  torque_ = cp.createExtendible<double>("torque", {n_, 3}, {1, chunkRows, 3}, c);
+  reference_ = cp.createExtendible<double>("reference_position", {n_, 3}, {1, chunkRows, 3}, c);
+  h5::Group gs = cp.createGroup("groups");
+  const auto history = sim.history();
+  for (std::size_t g = 0; g < sim.groups.size(); ++g) {
+    h5::Group one = gs.createGroup(std::to_string(g));
+    one.setAttribute("name", sim.groups[g].name);
+    Group out;
+    out.width = history[g].width;
+    one.setAttribute("width", std::uint64_t(out.width));
+    out.offset = one.createExtendible<std::uint64_t>("offset", {}, {kRowsChunk});
+    out.count = one.createExtendible<std::uint64_t>("count", {}, {kRowsChunk});
+    out.keys = one.createExtendible<std::uint64_t>("keys", {}, {kRowsChunk});
+    out.rows = one.createExtendible<double>("rows", {std::max<hsize_t>(1, out.width)},
+                                            {kRowsChunk, std::max<hsize_t>(1, out.width)});
+    groups_.push_back(std::move(out));
+  }
+}
+
+void CheckpointWriter::write(const Simulation& sim, std::uint64_t frame,
+                             const std::vector<Index>& rowIndex) {
+  const BodyStore& b = sim.bodies;
+  const RunCounters rc = sim.counters();
+  const std::uint8_t valid = sim.isCheckpointStep() ? 1 : 0;
+  const double counters[6] = {rc.time,      double(rc.step),     rc.dissipated,
+                              rc.exchanged, double(rc.rebuilds), double(rc.removed)};
+  for (h5::Dataset* d : {&valid_, &counters_, &force_, &torque_, &reference_}) d->resize(frame + 1);
+  valid_.writeRows(frame, 1, &valid);
+  counters_.writeRows(frame, 1, counters);
+  const auto vec3 = [&](h5::Dataset& d, const std::vector<Vec3>& field) {
+    buf_.resize(3 * n_);
+    for (std::size_t r = 0; r < n_; ++r) {
+      const Index k = rowIndex[r];
+      const Vec3 x =
+          k != kNoIndex ? field[k] : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      for (int d3 = 0; d3 < 3; ++d3) buf_[3 * r + std::size_t(d3)] = x[d3];
+    }
+    d.writeRows(frame, 1, buf_.data());
+  };
+  vec3(force_, b.f);
+  vec3(torque_, b.t);
+  vec3(reference_, b.x0);
+  const auto history = sim.history();
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    Group& G = groups_[g];
+    const auto& h = history[g];
+    const std::uint64_t rows = G.width ? h.rows.size() / G.width : 0;
+    G.offset.resize(frame + 1);
+    G.count.resize(frame + 1);
+    G.offset.writeRows(frame, 1, &G.total);
+    G.count.writeRows(frame, 1, &rows);
+    if (!sim.groups[g].bonded) { // one key per row; bonds have none
+      G.keys.resize(G.total + rows);
+      if (rows > 0) G.keys.writeRows(G.total, rows, h.keys.data());
+    }
+    G.rows.resize(G.total + rows);
+    if (rows > 0) G.rows.writeRows(G.total, rows, h.rows.data());
+    G.total += rows;
+  }
+}
+
+void CheckpointWriter::rollback(std::uint64_t frames) {
+  for (h5::Dataset* d : {&valid_, &counters_, &force_, &torque_, &reference_}) d->resize(frames);
+  for (Group& G : groups_) {
+    // Offsets of the frames kept say where their rows end.
+    std::uint64_t keep = 0;
+    if (frames > 0 && G.offset.dims().at(0) >= frames) {
+      std::vector<std::uint64_t> off = G.offset.read<std::uint64_t>(),
+                                 cnt = G.count.read<std::uint64_t>();
+      keep = off[frames - 1] + cnt[frames - 1];
+    }
+    G.offset.resize(frames);
+    G.count.resize(frames);
+    G.rows.resize(keep);
+    if (G.keys.dims().at(0) > keep) G.keys.resize(keep); // bonds have no keys
+    G.total = keep;
+  }
+}
+
+void CheckpointWriter::release() {
+  for (h5::Dataset* d : {&valid_, &counters_, &force_, &torque_, &reference_}) *d = {};
+  groups_.clear();
+}
+
+} // namespace vedo::host

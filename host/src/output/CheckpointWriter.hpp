@@ -1,0 +1,50 @@
+// The checkpoint part of a result file (with system.output.checkpoint):
+// what a restarted run needs beyond the frames, at every frame:
+//
+//   /checkpoint/valid     [T] u8: 1 at output steps (a restart point), 0 for
+//                         a frame written at an interrupt
+//   /checkpoint/counters  [T, 6] time, step, dissipated, exchanged,
+//                         neighbour rebuilds, bodies removed (all f64, exact)
+//   /checkpoint/force, torque, reference_position  [T, N, 3] in id order
+//   /checkpoint/groups/<g>/{offset, count [T] u64, keys [M] u64 (id pairs,
+//                         empty for bonds), rows [M, width] f64}: the
+//                         contact history of interaction group g
+//
+// Positions, velocities and orientations are the frames' own (/frames).
+#pragma once
+
+#include "output/H5File.hpp"
+#include "vedo/Types.hpp"
+
+#include <vector>
+
+namespace vedo {
+class Simulation;
+}
+
+namespace vedo::host {
+
+class CheckpointWriter {
+public:
+  CheckpointWriter(h5::Location& file, const vedo::Simulation& sim, std::uint64_t bodies,
+                   const h5::Compression& c, hsize_t chunkRows);
+  // Extends every dataset to frame + 1 and writes; rowIndex[r] is the body
+  // index of row r (kNoIndex: removed).
+  void write(const vedo::Simulation& sim, std::uint64_t frame, const std::vector<Index>& rowIndex);
+  // Back to `frames` frames (a failed write).
+  void rollback(std::uint64_t frames);
+  void release(); // closes every dataset (before the file)
+
+private:
+  struct Group {
+    h5::Dataset offset, count, keys, rows;
+    std::uint64_t total = 0; // rows written
+    std::size_t width = 0;
+  };
+  std::uint64_t n_;
+  h5::Dataset valid_, counters_, force_, torque_, reference_;
+  std::vector<Group> groups_;
+  std::vector<double> buf_;
+};
+
+} // namespace vedo::host

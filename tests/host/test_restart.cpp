@@ -1,0 +1,124 @@
+// Restart: a run continued with `vedo-sim run --restart FILE` from one of its
+// checkpoints ends bit for bit where the uninterrupted run ends: positions,
+// velocities, orientations, spins and the contact history.
+#include "output/H5File.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace vedo::host;
+
+namespace {
+
+fs::path tempDir(const std::string& name) {
+  fs::path d =
+      fs::temp_directory_path() / ("vedo-test-restart-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// 400 beads poured on a floor with Hertz-Mindlin friction (tangential
+// history), neighbour rebuilds and Morton re-sorts all along.
+void writeScenario(const fs::path& p, bool checkpoint) {
+  std::ofstream(p) << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
+                   << "system:\n  dt: 2.0e-5\n  end_time: 0.08\n"
+                   << "  output: {file: pour.h5, every: 0.02"
+                   << (checkpoint ? ", checkpoint: true" : "") << "}\n"
+                   << "  fields: [{type: gravity, g: [0, 0, -9.81]}]\n"
+                   << "models:\n  bead: {shape: sphere, radius: 1.0e-3, density: 2500, group: "
+                      "beads}\n"
+                   << "  floor: {shape: plane, density: 0, behavior: fixed, group: walls}\n"
+                   << "objects:\n  - random_fill: {models: [{model: bead, count: 400}], box: {lo: "
+                      "[0, 0, 0.001], hi: [0.02, 0.02, 0.03]}, seed: 3, min_gap: 1.0e-4}\n"
+                   << "  - {model: floor, position: [0, 0, 0]}\n"
+                   << "interactions:\n"
+                   << "  - between: [beads, beads]\n    solver: hertz-mindlin\n"
+                   << "    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, "
+                      "friction: 0.5}\n"
+                   << "  - between: [beads, walls]\n    solver: hertz-mindlin\n"
+                   << "    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, "
+                      "friction: 0.5}\n";
+}
+
+int run(const std::string& args, const fs::path& dir, std::string* err = nullptr) {
+  const std::string log = (dir / "stderr.txt").string();
+  const std::string cmd = "cd '" + dir.string() + "' && '" + VEDO_SIM + "' run --quiet " + args +
+                          " >/dev/null 2>'" + log + "'";
+  const int status = std::system(cmd.c_str());
+  if (err) {
+    std::ifstream in(log);
+    err->assign(std::istreambuf_iterator<char>(in), {});
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+template <class T> std::vector<T> lastRows(const h5::File& f, const std::string& path) {
+  h5::Dataset d = f.openDataset(path);
+  return d.readRows<T>(d.dims().at(0) - 1, 1);
+}
+
+} // namespace
+
+TEST_CASE("restart: a run split by --restart is bit-identical to the uninterrupted run",
+          "[restart]") {
+  const fs::path dir = tempDir("split");
+  writeScenario(dir / "pour.yaml", true);
+  REQUIRE(run("pour.yaml", dir) == 0);
+  // Frames at t = 0, 0.02, ..., 0.08: continue from frame 1 (t = 0.02).
+  REQUIRE(run("--restart pour.h5 --restart-frame 1", dir) == 0);
+  REQUIRE(fs::exists(dir / "pour-restart.h5"));
+  const h5::File a = h5::File::open((dir / "pour.h5").string());
+  const h5::File b = h5::File::open((dir / "pour-restart.h5").string());
+  const auto times = b.openDataset("series/time").read<double>();
+  REQUIRE(times.size() == 3); // the restart point itself is not written again
+  CHECK(times[0] == Approx(0.04));
+  CHECK(times[2] == Approx(0.08));
+  for (const char* k :
+       {"frames/position", "frames/velocity", "frames/angular_velocity", "frames/orientation",
+        "checkpoint/force", "checkpoint/torque", "checkpoint/counters"}) {
+    INFO(k);
+    CHECK(lastRows<double>(a, k) == lastRows<double>(b, k)); // exact: bit for bit
+  }
+  // The contact history at the end, by id pairs, is the same too.
+  for (const char* g : {"0", "1"}) {
+    const std::string base = std::string("checkpoint/groups/") + g + "/";
+    const auto ca = lastRows<std::uint64_t>(a, base + "count").at(0);
+    const auto oa = lastRows<std::uint64_t>(a, base + "offset").at(0);
+    const auto cb = lastRows<std::uint64_t>(b, base + "count").at(0);
+    const auto ob = lastRows<std::uint64_t>(b, base + "offset").at(0);
+    REQUIRE(ca == cb);
+    CHECK(ca > 0);
+    CHECK(a.openDataset(base + "keys").readRows<std::uint64_t>(oa, ca) ==
+          b.openDataset(base + "keys").readRows<std::uint64_t>(ob, cb));
+    CHECK(a.openDataset(base + "rows").readRows<double>(oa, ca) ==
+          b.openDataset(base + "rows").readRows<double>(ob, cb));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("restart: refused with a clear message when it cannot be done", "[restart]") {
+  const fs::path dir = tempDir("refused");
+  writeScenario(dir / "pour.yaml", false);
+  REQUIRE(run("pour.yaml", dir) == 0);
+  std::string err;
+  CHECK(run("--restart pour.h5", dir, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("pour.h5") && Catch::Contains("no checkpoints") &&
+                      Catch::Contains("checkpoint: true"));
+  CHECK(run("--restart missing.h5", dir, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("missing.h5"));
+  writeScenario(dir / "pour.yaml", true);
+  REQUIRE(run("pour.yaml", dir) == 0);
+  CHECK(run("--restart pour.h5 --restart-frame 9", dir, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("frame 9 does not exist"));
+  CHECK(run("--restart pour.h5 --output pour.h5", dir, &err) == 1);
+  CHECK_THAT(err, Catch::Contains("cannot write into the file it restarts from"));
+  CHECK(run("pour.yaml --restart pour.h5", dir, &err) == 2);
+  fs::remove_all(dir);
+}
