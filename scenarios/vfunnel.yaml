@@ -20,6 +20,7 @@ system:
   output: {file: vfunnel.h5, every: 0.02}
   fields: [{type: gravity, g: [0, 0, -9.81]}]
   seed: 1
+  zone: {lo: [-0.9, -0.2, -0.3], hi: [0.4, 0.2, 0.7]}
 models:
   agg: {shape: sphere, radius: 0.006, density: 2650, group: aggregate}
   mor: {shape: sphere, radius: 0.003, density: 2300, group: mortar}

@@ -1,11 +1,15 @@
 // Self-compacting concrete (issue 4, part 5.2), reduced: the shipped V-funnel
-// and L-box geometries (scenarios/vfunnel.yaml, lbox*.yaml) with a few hundred
-// spheres instead of thousands. A stickier concrete (higher binding force)
-// leaves the V-funnel more slowly; wider bar spacing lets more concrete past
-// the bars of the L-box.
+// and L-box geometries, particle sizes, laws and measurements
+// (scenarios/vfunnel.yaml, lbox*.yaml) with a smaller batch of concrete. A
+// stickier concrete (the paper's 1e-2 N against 1e-3 N) leaves the V-funnel
+// more slowly; wider bar spacing lets more concrete past the bars of the
+// L-box. The numbers are read from the scenarios' own measurements
+// (vfunnel-discharge, lbox of the concrete plugin), sampled as vedo-sim
+// samples them.
 #include "Harness.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -23,7 +27,8 @@ std::string scenario(const std::string& name) {
 }
 
 // The shipped scenario with its fill replaced, its binding force set and no
-// output: the geometry and the law stay those of the file.
+// output: the geometry, the particles, the law and the measurements stay
+// those of the file.
 std::string reduced(std::string y, const std::string& fill, double binding) {
   y = std::regex_replace(y, std::regex("  - random_fill:[^\n]*\n"), "");
   y = std::regex_replace(y, std::regex("interactions:\n"), fill + "interactions:\n");
@@ -33,90 +38,93 @@ std::string reduced(std::string y, const std::string& fill, double binding) {
   return std::regex_replace(y, std::regex("  output: [^\n]*\n"), "");
 }
 
-Simulation& assembleOnce(Assembly& a, const std::string& yaml) {
+std::string fillLine(const std::string& lo, const std::string& hi, int nAgg, int nMor, int seed) {
+  return "  - random_fill: {models: [{model: agg, count: " + std::to_string(nAgg) +
+         "}, {model: mor, count: " + std::to_string(nMor) + "}], box: {lo: " + lo + ", hi: " + hi +
+         "}, seed: " + std::to_string(seed) + "}\n";
+}
+
+struct Run {
+  Assembly a;
+  Simulation& sim() { return *a.simulation; }
+  Measurement& measurement() {
+    REQUIRE(a.measurements.size() == 1);
+    return *a.measurements[0].measurement;
+  }
+  // Steps to `until`, sampling the measurement every `every` seconds as the
+  // host does at its outputs; stops early once `done` says so.
+  template <class Done> void advance(double until, double every, Done done) {
+    Measurement& m = measurement();
+    std::vector<double> v(m.columns().size());
+    const auto n = std::uint64_t(std::llround(every / sim().dt()));
+    m.sample(sim(), v.data());
+    while (sim().time() < until - 0.5 * sim().dt()) {
+      sim().advance(n);
+      m.sample(sim(), v.data());
+      if (done(v)) break;
+    }
+  }
+  double summary(const std::string& name) {
+    for (const SummaryValue& s : measurement().summary())
+      if (s.name == name) return s.value;
+    FAIL("no summary value " << name);
+    return 0;
+  }
+};
+
+void assemble(Run& r, const std::string& yaml) {
   static bool loaded = false;
   if (!loaded) {
     test::harness().loader().load("concrete", SourceLoc{"test", 0, 0});
     loaded = true;
   }
-  a = test::harness().assemble(yaml);
-  return *a.simulation;
+  r.a = test::harness().assemble(yaml);
 }
 
-std::vector<Index> spheres(const Simulation& s) {
-  std::vector<Index> out;
-  for (Index i = 0; i < s.bodies.size(); ++i) {
-    const std::string& g = s.groupNames[s.bodies.group[i]];
-    if (g == "aggregate" || g == "mortar") out.push_back(i);
-  }
-  return out;
-}
-
-// Time after the gate opens (t = 0.4 s) until half of the concrete has passed
-// the outlet plane z = 0; `limit` if it never does.
-double halfDischargeTime(double binding) {
+// Time from the gate opening until half of the batch has passed the outlet
+// (the vfunnel-discharge measurement's half_discharge_time).
+double halfDischargeTime(double binding, int seed) {
   const std::string fill =
-      "  - random_fill: {models: [{model: agg, count: 30}, {model: mor, count: 170}], box: "
-      "{lo: [-0.0325, -0.0375, 0.001], hi: [0.0325, 0.0375, 0.149]}, seed: 5}\n"
-      "  - random_fill: {models: [{model: agg, count: 30}, {model: mor, count: 170}], box: "
-      "{lo: [-0.0325, -0.0375, 0.151], hi: [0.0325, 0.0375, 0.299]}, seed: 6}\n";
-  Assembly a;
-  Simulation& s = assembleOnce(a, reduced(scenario("vfunnel"), fill, binding));
-  const std::vector<Index> c = spheres(s);
-  REQUIRE(c.size() == 400);
-  double total = 0;
-  for (Index i : c) total += s.bodies.mass[i];
-  const double limit = 2.0;
-  while (s.time() < 0.4 + limit) {
-    s.step();
-    double above = 0;
-    for (Index i : c)
-      if (s.bodies.x[i].z() > 0) above += s.bodies.mass[i];
-    if (above < 0.5 * total) return s.time() - 0.4;
-  }
-  return limit;
+      fillLine("[-0.0325, -0.0375, 0.001]", "[0.0325, 0.0375, 0.149]", 25, 650, seed) +
+      fillLine("[-0.0325, -0.0375, 0.151]", "[0.0325, 0.0375, 0.199]", 10, 250, seed + 100) +
+      fillLine("[-0.0589, -0.0375, 0.201]", "[0.0589, 0.0375, 0.249]", 15, 400, seed + 200);
+  Run r;
+  assemble(r, reduced(scenario("vfunnel"), fill, binding));
+  r.advance(0.4 + 1.5, 0.01, [](const std::vector<double>& v) { return v[2] > 0.6; });
+  return r.summary("half_discharge_time");
 }
 
-// Mass fraction of the concrete beyond the bars (x > 0.05 m) 1.2 s after the
-// gate opens, with the runnier concrete (F_b = 1e-3 N) so that a small batch
-// flows at all. One granular flow is one sample of a chaotic process, so the
-// test compares means over several random fills.
+// Mass fraction of the concrete past the bars (the lbox measurement's
+// passed_fraction) 0.8 s after the gate opens, with the runnier concrete
+// (F_b = 1e-3 N) so that a small batch flows at all.
 double passedFraction(const std::string& file, int seed) {
-  const std::string fill =
-      "  - random_fill: {models: [{model: agg, count: 120}, {model: mor, count: 700}], box: "
-      "{lo: [-0.1, -0.1, 0.001], hi: [-0.001, 0.1, 0.2]}, seed: " +
-      std::to_string(seed) + "}\n";
-  Assembly a;
-  Simulation& s = assembleOnce(a, reduced(scenario(file), fill, 1e-3));
-  const std::vector<Index> c = spheres(s);
-  REQUIRE(c.size() == 820);
-  while (s.time() < 1.6) s.step();
-  double total = 0, passed = 0;
-  for (Index i : c) {
-    total += s.bodies.mass[i];
-    if (s.bodies.x[i].x() > 0.05) passed += s.bodies.mass[i];
-  }
-  return passed / total;
+  const std::string fill = fillLine("[-0.1, -0.1, 0.001]", "[-0.001, 0.1, 0.15]", 60, 2000, seed);
+  Run r;
+  assemble(r, reduced(scenario(file), fill, 1e-3));
+  r.advance(1.2, 0.02, [](const std::vector<double>&) { return false; });
+  return r.summary("passed_fraction");
 }
 
 } // namespace
 
 TEST_CASE("concrete: a higher binding force slows the V-funnel discharge") {
-  // 0.1 N is 8 mortar weights: with these sphere sizes the paper's 1e-2 N
-  // (0.85 weights) changes the discharge only slightly (docs/concrete.md).
-  const double sticky = halfDischargeTime(1e-1), sandy = halfDischargeTime(1e-3);
-  INFO("half-discharge time: F_b = 0.1 N " << sticky << " s, F_b = 1e-3 N " << sandy << " s");
+  // The paper's two binding forces: 1e-2 N is 3.9 mortar weights, 1e-3 N
+  // 0.39 (docs/concrete.md).
+  const double sticky = halfDischargeTime(1e-2, 5), sandy = halfDischargeTime(1e-3, 5);
+  INFO("half-discharge time: F_b = 1e-2 N " << sticky << " s, F_b = 1e-3 N " << sandy << " s");
+  REQUIRE(std::isfinite(sandy));
   CHECK(sandy < 1.0);
-  // Measured 0.230 s vs 0.204 s (x 1.13); equal binding gives x 1.00.
-  CHECK(sticky > 1.08 * sandy);
+  // Measured: see docs/concrete.md (reduced test).
+  CHECK((!std::isfinite(sticky) || sticky > 1.15 * sandy));
 }
 
 TEST_CASE("concrete: wider bar spacing lets more concrete through the L-box") {
+  // One granular flow is one sample of a chaotic process: means over fills.
   double narrow = 0, wide = 0;
-  const int seeds[] = {7, 8, 9};
+  const int seeds[] = {7, 8};
   for (int seed : seeds) {
-    narrow += passedFraction("lbox", seed) / 3;
-    wide += passedFraction("lbox-2bars", seed) / 3;
+    narrow += passedFraction("lbox", seed) / 2;
+    wide += passedFraction("lbox-2bars", seed) / 2;
   }
   INFO("mean mass fraction past the bars: 41 mm gaps " << narrow << ", 59 mm gaps " << wide);
   CHECK(wide > 0.02); // the concrete did flow

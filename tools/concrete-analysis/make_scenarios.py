@@ -105,11 +105,15 @@ def models(extra):
             + extra)
 
 
-def system(name, end):
-    return ("vedo: 1\nplugins: [spheres, walls, concrete]\n"
-            f"system:\n  dt: {dt():g}\n  end_time: {end:g}\n"
-            f"  output: {{file: {name}.h5, every: {OUTPUT_EVERY:g}}}\n"
-            "  fields: [{type: gravity, g: [0, 0, -9.81]}]\n  seed: 1\n")
+def system(name, end, zone=None):
+    s = ("vedo: 1\nplugins: [spheres, walls, concrete]\n"
+         f"system:\n  dt: {dt():g}\n  end_time: {end:g}\n"
+         f"  output: {{file: {name}.h5, every: {OUTPUT_EVERY:g}}}\n"
+         "  fields: [{type: gravity, g: [0, 0, -9.81]}]\n  seed: 1\n")
+    if zone:
+        lo, hi = (", ".join(f"{v:g}" for v in c) for c in zone)
+        s += f"  zone: {{lo: [{lo}], hi: [{hi}]}}\n"
+    return s
 
 
 def plate(model, pos, axis):
@@ -184,7 +188,11 @@ def vfunnel(name, fb, n_agg, n_mor, end=1.5, fill_top=0.4, slab=0.05, seed0=11, 
               f"{fill_top * 100:.0f} cm of the funnel (EFNARC: top 515 mm, outlet 65 x 75 mm, "
               "depth 75 mm, 425 + 150 mm high).")
     return (header(title or f"V-funnel test, binding force {fb:g} N", fb, counts, name)
-            + system(name, end) + models(extra) + obj + interactions(fb) + vfunnel_measurements())
+            # Bodies 0.3 m below the outlet have left the test: the zone of
+            # interest drops them (a falling stream stretched over metres
+            # would otherwise make the neighbour grid huge).
+            + system(name, end, zone=((-0.9, -0.2, -0.3), (0.4, 0.2, 0.7))) + models(extra) + obj
+            + interactions(fb) + vfunnel_measurements())
 
 
 # --- L-box (EFNARC): x along the flow, gate plane x = 0; y across; z up ------
@@ -206,7 +214,7 @@ def lbox_measurements():
             f"passed_x: {BAR_X + BAR_R + 2 * R_AGG:g}, gate_open_time: {GATE_DELAY:g}}}\n")
 
 
-def lbox(name, fb, nbars, n_agg, n_mor, end=1.6, fill_h=0.5, seed=21, title=None):
+def lbox(name, fb, nbars, n_agg, n_mor, end=1.4, fill_h=0.5, seed=21, title=None):
     ys, gap = bar_positions(nbars)
     hw = LB_W / 2
     x0, x1 = -LB_TOWER_X, LB_LEN - LB_TOWER_X
