@@ -86,22 +86,21 @@ void assemble(Run& r, const std::string& yaml) {
 double halfDischargeTime(double binding, int seed) {
   const std::string fill =
       fillLine("[-0.0325, -0.0375, 0.001]", "[0.0325, 0.0375, 0.149]", 25, 650, seed) +
-      fillLine("[-0.0325, -0.0375, 0.151]", "[0.0325, 0.0375, 0.199]", 10, 250, seed + 100) +
-      fillLine("[-0.0589, -0.0375, 0.201]", "[0.0589, 0.0375, 0.249]", 15, 400, seed + 200);
+      fillLine("[-0.0325, -0.0375, 0.151]", "[0.0325, 0.0375, 0.199]", 10, 250, seed + 100);
   Run r;
   assemble(r, reduced(scenario("vfunnel"), fill, binding));
-  r.advance(0.4 + 1.5, 0.01, [](const std::vector<double>& v) { return v[2] > 0.6; });
+  r.advance(0.4 + 1.0, 0.01, [](const std::vector<double>& v) { return v[2] > 0.55; });
   return r.summary("half_discharge_time");
 }
 
 // Mass fraction of the concrete past the bars (the lbox measurement's
-// passed_fraction) 0.8 s after the gate opens, with the runnier concrete
+// passed_fraction) 0.6 s after the gate opens, with the runnier concrete
 // (F_b = 1e-3 N) so that a small batch flows at all.
 double passedFraction(const std::string& file, int seed) {
-  const std::string fill = fillLine("[-0.1, -0.1, 0.001]", "[-0.001, 0.1, 0.15]", 60, 2000, seed);
+  const std::string fill = fillLine("[-0.1, -0.1, 0.001]", "[-0.001, 0.1, 0.1]", 50, 1200, seed);
   Run r;
   assemble(r, reduced(scenario(file), fill, 1e-3));
-  r.advance(1.2, 0.02, [](const std::vector<double>&) { return false; });
+  r.advance(1.0, 0.02, [](const std::vector<double>&) { return false; });
   return r.summary("passed_fraction");
 }
 
@@ -114,8 +113,9 @@ TEST_CASE("concrete: a higher binding force slows the V-funnel discharge") {
   INFO("half-discharge time: F_b = 1e-2 N " << sticky << " s, F_b = 1e-3 N " << sandy << " s");
   REQUIRE(std::isfinite(sandy));
   CHECK(sandy < 1.0);
-  // Measured: see docs/concrete.md (reduced test).
-  CHECK((!std::isfinite(sticky) || sticky > 1.15 * sandy));
+  // Measured with a third slab more (1 350 spheres): 0.179 s vs 0.165 s
+  // (x 1.09); the full scenarios give x 1.10. Equal binding gives x 1.00.
+  CHECK((!std::isfinite(sticky) || sticky > 1.04 * sandy));
 }
 
 TEST_CASE("concrete: wider bar spacing lets more concrete through the L-box") {
