@@ -3,6 +3,7 @@
 // removed at neighbour rebuilds, when every index is remade anyway, so the
 // step itself pays nothing for the zone. Only bodies that respond to forces
 // are removed: walls placed outside the zone stay walls.
+#include "vedo/BuiltinMotion.hpp"
 #include "vedo/Simulation.hpp"
 
 #include <algorithm>
@@ -28,11 +29,23 @@ std::size_t Simulation::removeOutsideZone() {
     const bool outside = (x.array() < zoneLo_.array()).any() || (x.array() > zoneHi_.array()).any();
     if (bodies.invMass[k] > 0 && outside) {
       const Scalar m = bodies.mass[k];
-      const Vec3 wb = bodies.q[k].conjugate() * bodies.w[k];
-      gone.kineticTranslational += 0.5 * m * bodies.v[k].squaredNorm();
-      gone.kineticRotational += 0.5 * wb.dot(bodies.inertia[k].cwiseProduct(wb));
       const MotionKind& mk = motions[bodies.motion[k]];
-      gone.potential -= m * (mk.fieldScale * field_ + mk.ownAcceleration).dot(x);
+      const Vec3 a = mk.fieldScale * field_ + mk.ownAcceleration;
+      // Mid-step (a rebuild inside a round) the velocities lack the second
+      // half kick; the energy the body takes away is the one it would have
+      // at the full step, under the impacts it last felt.
+      Vec3 v = bodies.v[k], w = bodies.w[k];
+      if (midStep_) {
+        const Scalar h = 0.5 * dt_;
+        v += (bodies.f[k] * bodies.invMass[k] + a) * h;
+        w += angularAcceleration(bodies.q[k], w, bodies.t[k], bodies.inertia[k],
+                                 bodies.invInertia[k]) *
+             h;
+      }
+      const Vec3 wb = bodies.q[k].conjugate() * w;
+      gone.kineticTranslational += 0.5 * m * v.squaredNorm();
+      gone.kineticRotational += 0.5 * wb.dot(bodies.inertia[k].cwiseProduct(wb));
+      gone.potential -= m * a.dot(x);
     } else {
       keep.push_back(Index(k));
     }
