@@ -7,6 +7,7 @@ vedo_add_plugin(polyhedra ENTRY src/Plugin.cpp
     src/MeshLibrary.cpp
     src/AggregateGenerator.cpp
     src/Polyhedron.cpp
+    src/SieveSize.cpp
     src/Manifold.cpp
     src/ConvexCollision.cpp
     src/PolyhedronPolyhedronDetector.cpp
@@ -15,6 +16,9 @@ vedo_add_plugin(polyhedra ENTRY src/Plugin.cpp
     src/PolyhedronSphereDetector.cpp
     src/Sieve.cpp
     src/PolyhedronSieveDetector.cpp
+    src/SphereSieveDetector.cpp
     src/PolyhedralContact.cpp
+    src/Shaker.cpp
+    src/SievePassing.cpp
     src/Registration.cpp)
 vedo_plugin_tests(polyhedra)

@@ -2,11 +2,13 @@
 // a cube settles face-down on a plane with the static overlap m g / (4 kn)
 // (four corner points of stiffness kn each) and then neither rocks nor
 // drifts; on an incline it sticks when tan(theta) < mu and otherwise slides
-// with a = g (sin theta - mu cos theta); two stacked cubes rest on each other.
+// with a = g (sin theta - mu cos theta); two stacked cubes rest on each other;
+// a shaken sieve lets through exactly the aggregates that fit its openings.
 #include "Harness.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -29,6 +31,13 @@ double cubeHeight(const Simulation& s, Index b, double a, const Vec3& n, const V
 }
 
 const double a = 0.01, rho = 2500, m = a * a * a * rho, g = 9.81, kn = 1e4;
+
+// Wire centre lines of a sieve across one axis (as the polyhedra plugin's
+// WireLines: -h + w/2, then every opening + wire).
+struct WireLinesProbe {
+  double h, w, opening;
+  double at(int k) const { return -h + 0.5 * w + k * (w + opening); }
+};
 
 std::string cubeOnPlane(const Quat& plane, const Vec3& pos, const Quat& q, double mu, double e,
                         double dt) {
@@ -155,9 +164,12 @@ TEST_CASE("polyhedra: two stacked cubes rest on each other without rocking") {
 }
 
 TEST_CASE("polyhedra: sieving lets through every aggregate that fits the opening") {
-  // Reduced run: one shaken 4.75 mm sieve over a pan, aggregates whose
-  // intermediate dimension is 0.75 of the opening (they fit) or 1.3 of it
-  // (their two smallest dimensions do not fit), in random orientations.
+  // Reduced run: one 4.75 mm sieve over a pan, moved with its walls by the
+  // plugin's shaker (a horizontal circle and a vertical throw, as in
+  // scenarios/sieve.yaml), and aggregates in random orientations whose two
+  // smallest principal dimensions fit the opening (dim_b = 0.75 of it) or
+  // whose sieve size (the smallest square opening they can pass at all) is 1.3
+  // of it. Checked by hand and by the plugin's sieve-passing measurement.
   const double op = 4.75e-3, L = 0.02;
   std::ostringstream y;
   y.precision(10);
@@ -165,10 +177,13 @@ TEST_CASE("polyhedra: sieving lets through every aggregate that fits the opening
     << "system: {dt: 1.5e-5, end_time: 10, fields: [{type: gravity, g: [0, 0, -9.81]}], skin: "
        "1.0e-3}\n"
     << "models:\n";
-  const char* shake = "{law: prescribed, amplitude: [0.002, 0.0012, 0.0016], frequency: 15}";
+  const char* shake = "{law: shaker, amplitude: [0.002, 0.002, 0.0015], frequency: [15, 15, "
+                      "19.3], phase: [0, 1.5707963, 0]}";
   for (int k = 0; k < 6; ++k)
     y << "  a" << k << ": {shape: polyhedron, generator: random-hull, seed: " << 40 + k
-      << ", size: " << (k < 3 ? 0.75 : 1.3) * op << ", points: 14, density: 2650, group: grains}\n";
+      << ", size: " << (k < 3 ? 0.75 : 1.3) * op
+      << ", size_by: " << (k < 3 ? "intermediate" : "sieve")
+      << ", points: 14, density: 2650, group: grains}\n";
   y << "  sieve: {shape: sieve, half_length_x: " << L << ", half_length_y: " << L
     << ", opening: " << op << ", wire: 1.4e-3, density: 0, group: box, behavior: " << shake << "}\n"
     << "  pan: {shape: plate, half_length_x: 0.03, half_length_y: 0.03, thickness: 0.004, "
@@ -201,17 +216,35 @@ TEST_CASE("polyhedra: sieving lets through every aggregate that fits the opening
   for (const char* pair : {"[grains, grains]", "[grains, box]"})
     y << "  - between: " << pair << "\n    solver: polyhedral-contact\n"
       << "    params: {kn: 5000, restitution: 0.3, friction: 0.5}\n";
+  y << "measurements:\n  sieving: {type: sieve-passing, group: grains}\n";
   Assembly as = load(y.str());
   Simulation& s = *as.simulation;
-  while (s.time() < 1.2) s.step();
+  REQUIRE(as.measurements.size() == 1);
+  Measurement& sieving = *as.measurements[0].measurement;
+  REQUIRE(sieving.columns().size() == 2); // passing_4.75mm, changed
+  CHECK(sieving.columns()[0].name == "passing_4.75mm");
+  // Shaken until the retained mass has not changed for 1 s (at most 4 s).
+  double values[2];
+  auto summary = [&] {
+    std::map<std::string, double> sum;
+    for (const SummaryValue& v : sieving.summary()) sum[v.name] = v.value;
+    return sum;
+  };
+  while (s.time() < 4.0) {
+    for (int k = 0; k < 3000; ++k) s.step(); // samples every 0.045 s
+    sieving.sample(s, values);
+    if (s.time() - summary().at("last_change") >= 1.0) break;
+  }
   const BodyStore& b = s.bodies;
   double massAll = 0, massPassed = 0, massFits = 0;
   int fitsAbove = 0, bigBelow = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
     const ShapeKind& kind = s.shapes[b.shape[k]];
     if (kind.name != "polyhedron") continue;
-    const double dimB = kind.table.row(b.shapeRow[k])[3]; // dim_b
-    const bool fits = dimB < op,
+    const Scalar* row = kind.table.row(b.shapeRow[k]);
+    const double dimB = row[3], size = row[16]; // dim_b, sieve_size
+    CHECK((dimB < op) == (size < op));          // every aggregate fits by both or by neither
+    const bool fits = size < op,
                passed = b.x[k].z() < 0.012; // well below: wedged grains sit just under the screen
     massAll += b.mass[k];
     massPassed += passed ? b.mass[k] : 0;
@@ -223,4 +256,81 @@ TEST_CASE("polyhedra: sieving lets through every aggregate that fits the opening
   CHECK(fitsAbove == 0);
   CHECK(bigBelow == 0);
   CHECK(std::abs(massPassed - massFits) / massAll < 0.05);
+  // The measurement agrees, and the retained mass had stopped changing.
+  const std::map<std::string, double> sum = summary();
+  CHECK(sum.at("passing_4.75mm") == Approx(100 * massPassed / massAll).epsilon(1e-12));
+  CHECK(sum.at("input_4.75mm") == Approx(100 * massFits / massAll).epsilon(1e-12));
+  CHECK(sum.at("fits_above") == 0);
+  CHECK(sum.at("oversize_below") == 0);
+  CHECK(sum.at("max_difference") < 5);
+  INFO("last change at " << sum.at("last_change") << " s, stopped at " << s.time() << " s");
+  CHECK(s.time() - sum.at("last_change") >= 1.0);
+}
+
+TEST_CASE("polyhedra: spheres and a cube on one sieve (sphere-sieve and polyhedron-sieve)") {
+  // A fixed 4.75 mm sieve; a sphere over a wire crossing (one contact: it
+  // settles with overlap m g / kn), a sphere larger than an opening in one
+  // (rests on its four wires), one smaller (falls through), and a cube on
+  // the screen, all in one run.
+  const double op = 4.75e-3, w = 1.4e-3, pitch = op + w, L = 0.02;
+  const double top = 0.5 * w, rho = 7800, kn = 1e4;
+  const WireLinesProbe lines{L, w, op};
+  const double xc = lines.at(3), yc = lines.at(3);     // a crossing
+  const double xh = 0.5 * (lines.at(1) + lines.at(2)); // an opening's centre
+  std::ostringstream y;
+  y.precision(12);
+  y << "vedo: 1\nplugins: [spheres, walls, contact-laws, polyhedra]\n"
+    << "system: {dt: 1.0e-5, end_time: 10, fields: [{type: gravity, g: [0, 0, -9.81]}], skin: "
+       "1.0e-3}\n"
+    << "models:\n"
+    << "  crossing: {shape: sphere, radius: 0.002, density: " << rho << ", group: balls}\n"
+    << "  big: {shape: sphere, radius: " << 0.7 * op << ", density: " << rho << ", group: balls}\n"
+    << "  small: {shape: sphere, radius: " << 0.4 * op << ", density: " << rho
+    << ", group: balls}\n"
+    << "  cube: {shape: polyhedron, generator: box, half_extents: [0.004, 0.004, 0.004], density: "
+       "2500, group: cubes}\n"
+    << "  sieve: {shape: sieve, half_length_x: " << L << ", half_length_y: " << L
+    << ", opening: " << op << ", wire: " << w << ", density: 0, behavior: fixed, group: screen}\n"
+    << "objects:\n  - {model: sieve, position: [0, 0, 0]}\n"
+    << "  - {model: crossing, position: [" << xc << ", " << yc << ", " << top + 0.002 + 1e-4
+    << "], id: 11}\n"
+    << "  - {model: big, position: [" << xh << ", " << xh << ", " << top + 0.7 * op
+    << "], id: 12}\n"
+    << "  - {model: small, position: [" << xh << ", " << -xh << ", " << top + 0.4 * op + 2e-3
+    << "], id: 13}\n"
+    << "  - {model: cube, position: [" << -xh << ", " << xh + 0.3 * pitch << ", " << top + 0.0041
+    << "], id: 14}\n"
+    << "interactions:\n"
+    << "  - between: [balls, screen]\n    solver: spring-dashpot-friction\n"
+    << "    params: {kn: " << kn << ", restitution: 0.3, friction: 0.5}\n"
+    << "  - between: [cubes, screen]\n    solver: polyhedral-contact\n"
+    << "    params: {kn: " << kn << ", restitution: 0.3, friction: 0.5}\n";
+  Assembly as = load(y.str());
+  Simulation& s = *as.simulation;
+  while (s.time() < 0.4) s.step();
+  const BodyStore& b = s.bodies;
+  const Index crossing = s.indexOf(11), big = s.indexOf(12), small = s.indexOf(13),
+              cube = s.indexOf(14);
+  const double m = b.mass[crossing], r = 0.002;
+  const double overlap = r - (b.x[crossing].z() - top);
+  INFO("crossing: overlap " << overlap << " expected " << m * 9.81 / kn);
+  CHECK(std::abs(overlap / (m * 9.81 / kn) - 1) < 0.01);
+  CHECK(std::abs(b.x[crossing].x() - xc) < 1e-6);
+  // The big sphere sits in its opening on the four wires' edges.
+  const double rb = 0.7 * op, hRest = std::sqrt(rb * rb - 0.25 * op * op);
+  CHECK(std::abs(b.x[big].x() - xh) < 1e-6);
+  CHECK(std::abs(b.x[big].z() - (top + hRest)) < 1e-4);
+  CHECK(b.x[small].z() < -0.05); // through and falling
+  const Vec3 x0 = b.x[crossing], x1 = b.x[big], x2 = b.x[cube];
+  double vMax[3] = {0, 0, 0};
+  while (s.time() < 0.6) {
+    s.step();
+    int n = 0;
+    for (Index k : {crossing, big, cube}) vMax[n] = std::max(vMax[n], b.v[k].norm()), ++n;
+  }
+  INFO("v max " << vMax[0] << " " << vMax[1] << " " << vMax[2]);
+  CHECK(std::max({vMax[0], vMax[1], vMax[2]}) < 1e-5);
+  CHECK((b.x[crossing] - x0).norm() < 1e-7);
+  CHECK((b.x[big] - x1).norm() < 1e-7);
+  CHECK((b.x[cube] - x2).norm() < 1e-7);
 }

@@ -1,5 +1,6 @@
 #include "ConvexCollision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -7,75 +8,76 @@ namespace vedo::poly {
 
 namespace {
 
-// B's vertices and planes in A's frame; per thread, so that the detectors
-// allocate nothing per pair once warmed up.
-struct Placed {
-  std::vector<Vec3> v, n;
-  std::vector<Scalar> d;
-};
-thread_local Placed tlsB;
-thread_local std::vector<Vec3> tlsPoly[2];
+constexpr Scalar kInf = std::numeric_limits<Scalar>::infinity();
 
 struct Query {
-  Scalar sep = -std::numeric_limits<Scalar>::infinity();
+  Scalar sep = -kInf;
   int face = -1, edgeA = -1, edgeB = -1;
   Vec3 axis = Vec3::UnitZ();
 };
 
-Query faceQuery(const std::vector<Vec3>& n, const std::vector<Scalar>& d,
-                const std::vector<Vec3>& v) {
+// Largest separation of the vertices of `other` from the face planes of
+// `ref`; stops at the first face beyond maxGap (a separating axis).
+Query faceQuery(const MeshView& ref, const MeshView& other, Scalar maxGap) {
   Query q;
-  for (std::size_t f = 0; f < n.size(); ++f) {
-    Scalar s = std::numeric_limits<Scalar>::infinity();
-    for (const Vec3& p : v) s = std::min(s, n[f].dot(p));
-    s -= d[f];
-    if (s > q.sep) q.sep = s, q.face = int(f), q.axis = n[f];
+  const std::size_t nf = ref.faceCount(), nv = other.vertexCount();
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Vec3 n = ref.n[f];
+    Scalar s = kInf;
+    for (std::size_t k = 0; k < nv; ++k) s = std::min(s, n.dot(other.v[k]));
+    s -= ref.d[f];
+    if (s > q.sep) {
+      q.sep = s, q.face = int(f), q.axis = n;
+      if (s > maxGap) return q;
+    }
   }
   return q;
 }
 
-// Whether arcs a-b and c-d on the Gauss map cross: then edges with those
-// adjacent normals form a face of the Minkowski difference.
-bool minkowskiFace(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 bxa = b.cross(a), dxc = d.cross(c);
-  const Scalar cba = c.dot(bxa), dba = d.dot(bxa), adc = a.dot(dxc), bdc = b.dot(dxc);
-  return cba * dba < 0 && adc * bdc < 0 && cba * bdc > 0;
-}
-
-Query edgeQuery(const ConvexMesh& A, const Placed& B, const ConvexMesh& Bm) {
+// Edge pairs whose arcs cross on the Gauss map (A's normals a, b against B's
+// negated normals c, d) form faces of the Minkowski difference; only those
+// give candidate axes. With arc_A = b x a and arc_B = d x c (the sign of the
+// negation cancels), the test of Gregorius (2013)
+//   (c . bxa)(d . bxa) < 0, (a . dxc)(b . dxc) < 0, (c . bxa)(b . dxc) > 0
+// needs, per edge of A, the dots of B's face normals with arc_A once
+// (faceDots), then per edge of B two look-ups before any other work.
+Query edgeQuery(const MeshView& A, const MeshView& B, Scalar maxGap, CollideScratch& s) {
   Query q;
-  for (std::size_t i = 0; i < A.edges.size(); ++i) {
-    const auto& ea = A.edges[i];
-    const Vec3& a = A.normals[std::size_t(ea[2])];
-    const Vec3& b = A.normals[std::size_t(ea[3])];
-    const Vec3& pa = A.vertices[std::size_t(ea[0])];
-    const Vec3 ua = A.vertices[std::size_t(ea[1])] - pa;
-    for (std::size_t j = 0; j < Bm.edges.size(); ++j) {
-      const auto& eb = Bm.edges[j];
-      if (!minkowskiFace(a, b, -B.n[std::size_t(eb[2])], -B.n[std::size_t(eb[3])])) continue;
+  const ConvexMesh& TA = *A.topology;
+  const ConvexMesh& TB = *B.topology;
+  const std::size_t nfB = B.faceCount(), neA = A.edgeCount(), neB = B.edgeCount();
+  s.faceDots.resize(nfB);
+  Scalar* dots = s.faceDots.data();
+  for (std::size_t i = 0; i < neA; ++i) {
+    const auto& ea = TA.edges[i];
+    const Vec3 arcA = A.arc[i];
+    for (std::size_t f = 0; f < nfB; ++f) dots[f] = B.n[f].dot(arcA); // = -(c . bxa)
+    const Vec3& a = A.n[std::size_t(ea[2])];
+    const Vec3& b = A.n[std::size_t(ea[3])];
+    const Vec3& pa = A.v[std::size_t(ea[0])];
+    const Vec3 ua = A.v[std::size_t(ea[1])] - pa;
+    for (std::size_t j = 0; j < neB; ++j) {
+      const auto& eb = TB.edges[j];
+      const Scalar s2 = dots[eb[2]], s3 = dots[eb[3]];
+      if (!(s2 * s3 < 0)) continue;
+      const Vec3& arcB = B.arc[j];
+      const Scalar adc = a.dot(arcB), bdc = b.dot(arcB);
+      if (!(adc * bdc < 0 && s2 * bdc < 0)) continue;
       const Vec3& pb = B.v[std::size_t(eb[0])];
       const Vec3 ub = B.v[std::size_t(eb[1])] - pb;
       Vec3 axis = ua.cross(ub);
       const Scalar len = axis.norm();
       if (len < 1e-6 * ua.norm() * ub.norm()) continue; // parallel: a face axis covers it
       axis /= len;
-      if (axis.dot(pa) < 0) axis = -axis; // A's centre (the origin) is behind its edge
-      const Scalar s = axis.dot(pb - pa);
-      if (s > q.sep) q.sep = s, q.edgeA = int(i), q.edgeB = int(j), q.axis = axis;
+      if (axis.dot(pa - A.centre) < 0) axis = -axis; // A's centre is behind its edge
+      const Scalar sep = axis.dot(pb - pa);
+      if (sep > q.sep) {
+        q.sep = sep, q.edgeA = int(i), q.edgeB = int(j), q.axis = axis;
+        if (sep > maxGap) return q;
+      }
     }
   }
   return q;
-}
-
-void place(const ConvexMesh& B, const Mat3& R, const Vec3& t, Placed& out) {
-  out.v.resize(B.vertices.size());
-  out.n.resize(B.normals.size());
-  out.d.resize(B.offsets.size());
-  for (std::size_t k = 0; k < B.vertices.size(); ++k) out.v[k] = R * B.vertices[k] + t;
-  for (std::size_t k = 0; k < B.normals.size(); ++k) {
-    out.n[k] = R * B.normals[k];
-    out.d[k] = B.offsets[k] + out.n[k].dot(t);
-  }
 }
 
 // Sutherland-Hodgman against one plane s . x <= o.
@@ -91,22 +93,24 @@ void clip(const std::vector<Vec3>& in, const Vec3& s, Scalar o, std::vector<Vec3
   }
 }
 
-// Reference face (vertices rv, loop, normal rn, offset rd) against the
-// incident polygon of the other body; points below the reference plane.
-void faceContact(const std::vector<Vec3>& rv, const std::vector<int>& loop, const Vec3& rn,
-                 Scalar rd, const std::vector<Vec3>& iv, const std::vector<int>& inc, Scalar maxGap,
-                 Manifold& out) {
-  std::vector<Vec3>& a = tlsPoly[0];
-  std::vector<Vec3>& b = tlsPoly[1];
+// Reference face f of R against the incident face g of I; the clipped points
+// below the reference plane, each with its own depth, midway through it.
+void faceContact(const MeshView& R, std::size_t f, const MeshView& I, std::size_t g, Scalar maxGap,
+                 Manifold& out, CollideScratch& s) {
+  std::vector<Vec3>& a = s.poly[0];
+  std::vector<Vec3>& b = s.poly[1];
+  const std::vector<int>& loop = R.topology->faces[f];
+  const Vec3 rn = R.n[f];
+  const Scalar rd = R.d[f];
   a.clear();
-  for (int k : inc) a.push_back(iv[std::size_t(k)]);
+  for (int k : I.topology->faces[g]) a.push_back(I.v[std::size_t(k)]);
   for (std::size_t k = 0; k < loop.size() && !a.empty(); ++k) {
-    const Vec3& p = rv[std::size_t(loop[k])];
-    const Vec3& q = rv[std::size_t(loop[(k + 1) % loop.size()])];
-    const Vec3 s = (q - p).cross(rn);
-    const Scalar len = s.norm();
+    const Vec3& p = R.v[std::size_t(loop[k])];
+    const Vec3& q = R.v[std::size_t(loop[(k + 1) % loop.size()])];
+    const Vec3 side = (q - p).cross(rn);
+    const Scalar len = side.norm();
     if (!(len > 0)) continue;
-    clip(a, s / len, s.dot(p) / len, b);
+    clip(a, side / len, side.dot(p) / len, b);
     std::swap(a, b);
   }
   for (const Vec3& p : a) {
@@ -115,10 +119,12 @@ void faceContact(const std::vector<Vec3>& rv, const std::vector<int>& loop, cons
   }
 }
 
-int incidentFace(const std::vector<Vec3>& normals, const Vec3& n) {
-  int best = 0;
-  for (std::size_t f = 1; f < normals.size(); ++f)
-    if (normals[f].dot(n) < normals[std::size_t(best)].dot(n)) best = int(f);
+// The face of m most anti-parallel to n.
+std::size_t incidentFace(const MeshView& m, const Vec3& n) {
+  std::size_t best = 0;
+  Scalar bestDot = m.n[0].dot(n);
+  for (std::size_t f = 1; f < m.faceCount(); ++f)
+    if (const Scalar d = m.n[f].dot(n); d < bestDot) bestDot = d, best = f;
   return best;
 }
 
@@ -138,72 +144,144 @@ void closestOnSegments(const Vec3& p1, const Vec3& d1, const Vec3& p2, const Vec
   c2 = p2 + d2 * t;
 }
 
-} // namespace
-
-Separation separation(const ConvexMesh& A, const ConvexMesh& B, const Mat3& R, const Vec3& t) {
-  Placed& P = tlsB;
-  place(B, R, t, P);
-  const Query qa = faceQuery(A.normals, A.offsets, P.v);
-  const Query qb = faceQuery(P.n, P.d, A.vertices);
-  const Query qe = edgeQuery(A, P, B);
-  Separation s{qa.sep, qa.axis};
-  if (qb.sep > s.distance) s = {qb.sep, -qb.axis};
-  if (qe.sep > s.distance) s = {qe.sep, qe.axis};
+CollideScratch& localScratch() {
+  thread_local CollideScratch s;
   return s;
 }
 
-bool collide(const ConvexMesh& A, const ConvexMesh& B, const Mat3& R, const Vec3& t, Scalar maxGap,
-             Manifold& out) {
+} // namespace
+
+MeshView viewOf(const ConvexMesh& m) {
+  MeshView v;
+  v.topology = &m;
+  v.v = m.vertices.data();
+  v.n = m.normals.data();
+  v.d = m.offsets.data();
+  v.arc = m.arcs.data();
+  v.centre = Vec3::Zero();
+  v.radius = m.radius;
+  return v;
+}
+
+void PlacedMesh::placeVertices(const ConvexMesh& m, const Mat3& R, const Vec3& t) {
+  v.resize(m.vertices.size());
+  lo = Vec3::Constant(kInf);
+  hi = -lo;
+  for (std::size_t k = 0; k < m.vertices.size(); ++k) {
+    v[k] = R * m.vertices[k] + t;
+    lo = lo.cwiseMin(v[k]);
+    hi = hi.cwiseMax(v[k]);
+  }
+  R_ = R;
+  view.topology = &m;
+  view.v = v.data();
+  view.centre = t;
+  view.radius = m.radius;
+}
+
+void PlacedMesh::placeRest() {
+  const ConvexMesh& m = *view.topology;
+  const Vec3 t = view.centre;
+  n.resize(m.normals.size());
+  d.resize(m.offsets.size());
+  arc.resize(m.arcs.size());
+  for (std::size_t k = 0; k < m.normals.size(); ++k) {
+    n[k] = R_ * m.normals[k];
+    d[k] = m.offsets[k] + n[k].dot(t);
+  }
+  for (std::size_t k = 0; k < m.arcs.size(); ++k) arc[k] = R_ * m.arcs[k];
+  view.n = n.data();
+  view.d = d.data();
+  view.arc = arc.data();
+}
+
+PlacedBox::PlacedBox() : topo_(boxMesh(Vec3(1, 1, 1))) {
+  view_.topology = &topo_;
+  view_.v = v_;
+  view_.n = topo_.normals.data();
+  view_.d = d_;
+  view_.arc = topo_.arcs.data();
+  set(Vec3::Zero(), Vec3(1, 1, 1));
+}
+
+void PlacedBox::set(const Vec3& c, const Vec3& h) {
+  for (int k = 0; k < 8; ++k)
+    v_[k] = c + Vec3(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
+  for (int a = 0; a < 3; ++a) {
+    d_[2 * a] = -c[a] + h[a];    // normal -e_a
+    d_[2 * a + 1] = c[a] + h[a]; // normal +e_a
+  }
+  view_.centre = c;
+  view_.radius = h.norm();
+}
+
+bool collide(const MeshView& A, const MeshView& B, Scalar maxGap, Manifold& out,
+             CollideScratch& s) {
   out.clear();
-  Placed& P = tlsB;
-  place(B, R, t, P);
-  const Query qa = faceQuery(A.normals, A.offsets, P.v);
+  const Query qa = faceQuery(A, B, maxGap);
   if (qa.sep > maxGap) return false;
-  const Query qb = faceQuery(P.n, P.d, A.vertices);
+  const Query qb = faceQuery(B, A, maxGap);
   if (qb.sep > maxGap) return false;
-  const Query qe = edgeQuery(A, P, B);
+  const Query qe = edgeQuery(A, B, maxGap, s);
   if (qe.sep > maxGap) return false;
   // Faces are preferred within a small tolerance: they give a manifold, and
   // the choice must not flicker between steps for resting bodies.
   const Scalar tol = 1e-4 * std::min(A.radius, B.radius);
   const Scalar faceSep = std::max(qa.sep, qb.sep);
   if (qe.edgeA >= 0 && qe.sep > faceSep + tol) {
-    const auto& ea = A.edges[std::size_t(qe.edgeA)];
-    const auto& eb = B.edges[std::size_t(qe.edgeB)];
-    const Vec3& pa = A.vertices[std::size_t(ea[0])];
-    const Vec3& pb = P.v[std::size_t(eb[0])];
+    const auto& ea = A.topology->edges[std::size_t(qe.edgeA)];
+    const auto& eb = B.topology->edges[std::size_t(qe.edgeB)];
+    const Vec3& pa = A.v[std::size_t(ea[0])];
+    const Vec3& pb = B.v[std::size_t(eb[0])];
     Vec3 ca, cb;
-    closestOnSegments(pa, A.vertices[std::size_t(ea[1])] - pa, pb, P.v[std::size_t(eb[1])] - pb, ca,
-                      cb);
+    closestOnSegments(pa, A.v[std::size_t(ea[1])] - pa, pb, B.v[std::size_t(eb[1])] - pb, ca, cb);
     out.normal = -qe.axis;
     out.add(0.5 * (ca + cb), -qe.sep);
     return true;
   }
-  if (qb.sep > qa.sep + tol) {
-    const std::size_t f = std::size_t(qb.face);
-    out.normal = P.n[f];
-    faceContact(P.v, B.faces[f], P.n[f], P.d[f], A.vertices,
-                A.faces[std::size_t(incidentFace(A.normals, P.n[f]))], maxGap, out);
-  } else {
+  const bool refA = !(qb.sep > qa.sep + tol);
+  if (refA) {
     const std::size_t f = std::size_t(qa.face);
-    out.normal = -A.normals[f];
-    faceContact(A.vertices, A.faces[f], A.normals[f], A.offsets[f], P.v,
-                B.faces[std::size_t(incidentFace(P.n, A.normals[f]))], maxGap, out);
+    out.normal = -A.n[f];
+    faceContact(A, f, B, incidentFace(B, A.n[f]), maxGap, out, s);
+  } else {
+    const std::size_t f = std::size_t(qb.face);
+    out.normal = B.n[f];
+    faceContact(B, f, A, incidentFace(A, B.n[f]), maxGap, out, s);
   }
   if (out.count == 0) {
     // Clipping lost every point to round-off on a grazing contact: fall
     // back to the deepest vertex along the normal.
-    const Scalar sep = std::max(qa.sep, qb.sep);
-    const bool refA = !(qb.sep > qa.sep + tol);
-    const std::vector<Vec3>& verts = refA ? P.v : A.vertices;
+    const Scalar sep = faceSep;
+    const MeshView& other = refA ? B : A;
     const Vec3 dir = refA ? Vec3(out.normal) : Vec3(-out.normal); // into the reference body
     std::size_t best = 0;
-    for (std::size_t k = 1; k < verts.size(); ++k)
-      if (verts[k].dot(dir) > verts[best].dot(dir)) best = k;
-    out.add(verts[best] + 0.5 * sep * (refA ? Vec3(out.normal) : Vec3(-out.normal)), -sep);
+    for (std::size_t k = 1; k < other.vertexCount(); ++k)
+      if (other.v[k].dot(dir) > other.v[best].dot(dir)) best = k;
+    out.add(other.v[best] + 0.5 * sep * (refA ? Vec3(out.normal) : Vec3(-out.normal)), -sep);
   }
   out.reduce();
   return true;
+}
+
+bool collide(const ConvexMesh& A, const ConvexMesh& B, const Mat3& R, const Vec3& t, Scalar maxGap,
+             Manifold& out) {
+  thread_local PlacedMesh placed;
+  placed.place(B, R, t);
+  return collide(viewOf(A), placed.view, maxGap, out, localScratch());
+}
+
+Separation separation(const ConvexMesh& A, const ConvexMesh& B, const Mat3& R, const Vec3& t) {
+  PlacedMesh P;
+  P.place(B, R, t);
+  const MeshView va = viewOf(A);
+  const Query qa = faceQuery(va, P.view, kInf);
+  const Query qb = faceQuery(P.view, va, kInf);
+  const Query qe = edgeQuery(va, P.view, kInf, localScratch());
+  Separation s{qa.sep, qa.axis};
+  if (qb.sep > s.distance) s = {qb.sep, -qb.axis};
+  if (qe.sep > s.distance) s = {qe.sep, qe.axis};
+  return s;
 }
 
 } // namespace vedo::poly

@@ -42,8 +42,20 @@ void ConvexMesh::finish() {
     }
   }
   if (!open.empty()) throw Error("polyhedron: the faces do not close the surface");
+  finishArcs();
   radius = 0;
-  for (const Vec3& v : vertices) radius = std::max(radius, v.norm());
+  lo = hi = vertices.empty() ? Vec3::Zero() : vertices[0];
+  for (const Vec3& v : vertices) {
+    radius = std::max(radius, v.norm());
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+}
+
+void ConvexMesh::finishArcs() {
+  arcs.resize(edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    arcs[e] = normals[std::size_t(edges[e][3])].cross(normals[std::size_t(edges[e][2])]);
 }
 
 Scalar ConvexMesh::support(const Vec3& d) const {
@@ -125,6 +137,7 @@ ConvexMesh boxMesh(const Vec3& h) {
   m.finish();
   m.normals = {-Vec3::UnitX(), Vec3::UnitX(),  -Vec3::UnitY(),
                Vec3::UnitY(),  -Vec3::UnitZ(), Vec3::UnitZ()};
+  m.finishArcs();
   resizeBox(m, h);
   return m;
 }
@@ -135,6 +148,8 @@ void resizeBox(ConvexMesh& m, const Vec3& h) {
         Vec3(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
   m.offsets = {h.x(), h.x(), h.y(), h.y(), h.z(), h.z()};
   m.radius = h.norm();
+  m.lo = -h;
+  m.hi = h;
 }
 
 } // namespace vedo::poly

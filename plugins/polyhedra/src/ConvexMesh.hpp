@@ -11,14 +11,19 @@ namespace vedo::poly {
 
 struct ConvexMesh {
   std::vector<Vec3> vertices;
-  std::vector<std::vector<int>> faces;   // CCW loops, outward normal by the right-hand rule
-  std::vector<Vec3> normals;             // unit outward normal per face
-  std::vector<Scalar> offsets;           // normal . x = offset on the face plane
-  std::vector<std::array<int, 4>> edges; // {v0, v1, face left of v0->v1, face right}
-  Scalar radius = 0;                     // largest vertex distance from the origin
+  std::vector<std::vector<int>> faces;       // CCW loops, outward normal by the right-hand rule
+  std::vector<Vec3> normals;                 // unit outward normal per face
+  std::vector<Scalar> offsets;               // normal . x = offset on the face plane
+  std::vector<std::array<int, 4>> edges;     // {v0, v1, face left of v0->v1, face right}
+  std::vector<Vec3> arcs;                    // per edge: normals[right] x normals[left], the
+                                             // plane of its arc on the Gauss map
+  Scalar radius = 0;                         // largest vertex distance from the origin
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero(); // bounding box of the vertices
 
-  // Recomputes planes, edges and radius from vertices + faces.
+  // Recomputes planes, edges, arcs and radius from vertices + faces.
   void finish();
+  // Recomputes the arcs from the normals (after normals are set by hand).
+  void finishArcs();
   // Largest separation of the vertices along d (the support value).
   Scalar support(const Vec3& d) const;
 };

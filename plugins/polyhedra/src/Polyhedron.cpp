@@ -4,6 +4,7 @@
 #include "Hull.hpp"
 #include "MassProperties.hpp"
 #include "MeshLibrary.hpp"
+#include "SieveSize.hpp"
 #include "vedo/Error.hpp"
 #include <algorithm>
 #include <cmath>
@@ -22,15 +23,18 @@ ParamSpecs Polyhedron::specs() {
                 "vertices: 'x y z; x y z; ...' in m (their convex hull is used)"),
       scalarParam("seed", "-", 1, 0, 1e15, "random-hull: seed of this aggregate"),
       scalarParam("points", "-", 16, 4, 100, "random-hull: points whose hull is taken"),
-      scalarParam(
-          "size", "m", 1e-2, 0, inf,
-          "random-hull: intermediate principal extent (sieve size); vertices: same, if > 0"),
+      scalarParam("size", "m", 1e-2, 0, inf,
+                  "random-hull: the aggregate's size (see size_by); vertices: same, if > 0"),
       scalarParam("elongation", "-", 1.4, 1, 10, "random-hull: long / intermediate axis"),
       scalarParam("flatness", "-", 0.7, 0.1, 1, "random-hull: short / intermediate axis"),
+      textParam("size_by", "intermediate", {"intermediate", "sieve"},
+                "what size sets: the intermediate principal extent (dim_b) or the sieve size "
+                "(the smallest square opening the aggregate passes)"),
   };
 }
 
-std::vector<Scalar> Polyhedron::rowFromPoints(const std::vector<Vec3>& points, Scalar size) {
+std::vector<Scalar> Polyhedron::rowFromPoints(const std::vector<Vec3>& points, Scalar size,
+                                              SizeBy by, bool wantSieve) {
   ConvexMesh m = meshFromTriangles(points, convexHull(points));
   PrincipalFrame pf = toPrincipalFrame(m);
   auto extents = [](const ConvexMesh& mm) {
@@ -41,21 +45,24 @@ std::vector<Scalar> Polyhedron::rowFromPoints(const std::vector<Vec3>& points, S
     return e;
   };
   Vec3 dims = extents(m);
+  Scalar sieve = std::numeric_limits<Scalar>::quiet_NaN();
+  if (wantSieve || (size > 0 && by == SizeBy::Sieve)) sieve = sieveSize(m.vertices).side;
   if (size > 0) {
-    const Scalar s = size / dims[1];
+    const Scalar s = size / (by == SizeBy::Sieve ? sieve : dims[1]);
     for (Vec3& v : m.vertices) v *= s;
     m.finish();
     pf.centre *= s;
     pf.volume *= s * s * s;
     pf.moments *= s * s * s * s * s;
     dims *= s;
+    sieve = by == SizeBy::Sieve ? size : sieve * s;
   }
   const Quat q(pf.rotation);
   const Vec3 ipm = pf.moments / pf.volume;
   const std::size_t idx = MeshLibrary::instance().add(m);
-  return {Scalar(idx), m.radius,      dims[0],       dims[1],      dims[2], pf.volume,
-          ipm.x(),     ipm.y(),       ipm.z(),       q.w(),        q.x(),   q.y(),
-          q.z(),       pf.centre.x(), pf.centre.y(), pf.centre.z()};
+  return {Scalar(idx), m.radius,      dims[0],       dims[1],       dims[2], pf.volume,
+          ipm.x(),     ipm.y(),       ipm.z(),       q.w(),         q.x(),   q.y(),
+          q.z(),       pf.centre.x(), pf.centre.y(), pf.centre.z(), sieve};
 }
 
 std::vector<Scalar> Polyhedron::shapeRow(const Params& p) const {
@@ -91,7 +98,8 @@ std::vector<Scalar> Polyhedron::shapeRow(const Params& p) const {
     size = a.size;
   }
   try {
-    return rowFromPoints(pts, size);
+    const SizeBy by = p.text("size_by") == "sieve" ? SizeBy::Sieve : SizeBy::Intermediate;
+    return rowFromPoints(pts, size, by, true);
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {
@@ -136,7 +144,8 @@ std::vector<std::string> Polyhedron::rowNames() const {
           "rotation_z",
           "centre_x",
           "centre_y",
-          "centre_z"};
+          "centre_z",
+          "sieve_size"};
 }
 
 const ConvexMesh& Polyhedron::mesh(const Scalar* row) {

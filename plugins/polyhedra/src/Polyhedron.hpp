@@ -34,8 +34,11 @@ public:
     CentreX,
     CentreY,
     CentreZ,
+    SieveSize, // the smallest square opening it passes (SieveSize.hpp); NaN if not computed
     RowSize
   };
+  // What `size` sets: the intermediate principal extent or the sieve size.
+  enum class SizeBy { Intermediate, Sieve };
 
   std::vector<Scalar> shapeRow(const Params& p) const override;
   MassProperties massProperties(const Scalar* row) const override;
@@ -47,9 +50,12 @@ public:
 
   // The mesh a row refers to.
   static const ConvexMesh& mesh(const Scalar* row);
-  // Builds the row for a point cloud (its hull), scaled so that DimB = size
-  // when size > 0. Exposed for tests and generators.
-  static std::vector<Scalar> rowFromPoints(const std::vector<Vec3>& points, Scalar size);
+  // Builds the row for a point cloud (its hull), scaled so that DimB (or the
+  // sieve size) = size when size > 0. The sieve size (a few ms of search) is
+  // computed when asked or needed for scaling. Exposed for tests and generators.
+  static std::vector<Scalar> rowFromPoints(const std::vector<Vec3>& points, Scalar size,
+                                           SizeBy by = SizeBy::Intermediate,
+                                           bool sieveSize = false);
 };
 
 } // namespace vedo::poly

@@ -6,10 +6,22 @@
 
 namespace vedo::poly {
 
+namespace {
+struct Work {
+  PlacedMesh placed;
+  PlacedBox box;
+  CollideScratch scratch;
+};
+Work& work() {
+  thread_local Work w;
+  return w;
+}
+} // namespace
+
 void PolyhedronPlateDetector::detect(const InteractionContext& ctx, const PairRef* pairs,
                                      Index firstPair, std::size_t n, ContactBuffer& out) const {
   const BodyStore& b = *ctx.bodies;
-  thread_local ConvexMesh box = boxMesh(Vec3(1, 1, 1));
+  Work& w = work();
   Manifold m;
   for (std::size_t k = 0; k < n; ++k) {
     const PairRef p = pairs[k];
@@ -23,11 +35,18 @@ void PolyhedronPlateDetector::detect(const InteractionContext& ctx, const PairRe
     const Vec3 local = Rj.transpose() * (xi - xj);
     if ((local.cwiseAbs() - h).cwiseMax(0.0).norm() - row[Polyhedron::Radius] > ctx.maxGap)
       continue;
-    resizeBox(box, h);
-    if (!collide(Polyhedron::mesh(row), box, Ri.transpose() * Rj, Ri.transpose() * (xj - xi),
-                 ctx.maxGap, m))
+    // The polyhedron in the plate's frame: the plate is then an axis-aligned
+    // box, and the polyhedron's bounding box against it is an exact test.
+    const ConvexMesh& mesh = Polyhedron::mesh(row);
+    w.placed.placeVertices(mesh, Rj.transpose() * Ri, local);
+    const Scalar g = ctx.maxGap;
+    if ((w.placed.lo.array() > (h.array() + g)).any() ||
+        (w.placed.hi.array() < -(h.array() + g)).any())
       continue;
-    manifoldToWorld(m, Ri, xi);
+    w.placed.placeRest();
+    w.box.set(Vec3::Zero(), h);
+    if (!collide(w.placed.view, w.box.view(), g, m, w.scratch)) continue;
+    manifoldToWorld(m, Rj, xj);
     writeManifold(m, p.i, p.j, firstPair + Index(k), maxPoints(), 0, xi, xj, kFlat, out);
   }
 }

@@ -7,7 +7,10 @@
 #include "PolyhedronPolyhedronDetector.hpp"
 #include "PolyhedronSieveDetector.hpp"
 #include "PolyhedronSphereDetector.hpp"
+#include "Shaker.hpp"
 #include "Sieve.hpp"
+#include "SievePassing.hpp"
+#include "SphereSieveDetector.hpp"
 
 namespace vedo::poly {
 
@@ -44,11 +47,34 @@ void registerAll(Registrar& r) {
       "polyhedron-sphere", "nearest surface point to the sphere centre", "sphere"));
   r.addDetector(detector<PolyhedronSieveDetector>(
       "polyhedron-sieve", "each nearby wire as a box: separating axes and face clipping", "sieve"));
+  {
+    DetectorFactory d;
+    d.name = "sphere-sieve";
+    d.description = "each nearby wire as a box: the closest point to the sphere's centre, "
+                    "faces shared by two wires skipped";
+    d.shapeA = "sphere";
+    d.shapeB = "sieve";
+    d.make = [](const Params& p) -> std::unique_ptr<ContactDetector> {
+      return std::make_unique<SphereSieveDetector>(p);
+    };
+    r.addDetector(std::move(d));
+  }
   r.addSolver(makeFactory<PolyhedralContact, ImpactSolver>(
       "polyhedral-contact",
       "per contact point: linear spring on depth, pair-level damping, Coulomb friction with a "
       "tangential spring",
       PolyhedralContact::specs()));
+  r.addMotionLaw(makeFactory<Shaker, MotionLaw>(
+      "shaker",
+      "sieve shaker: per axis x0 + A (sin(2 pi f t + phase) - sin(phase)), own amplitude, "
+      "frequency and phase per axis; forces do not affect it",
+      Shaker::specs()));
+  r.addMeasurement(makeFactory<SievePassing, Measurement>(
+      "sieve-passing",
+      "sieve analysis: mass percent of a group of polyhedra passing each sieve over time; "
+      "summary: final percent passing and input gradation per sieve, aggregates on the wrong "
+      "side, time of the last change",
+      SievePassing::specs()));
 }
 
 } // namespace vedo::poly

@@ -9,6 +9,7 @@
 #include "ConvexCollision.hpp"
 #include "Hull.hpp"
 #include "Polyhedron.hpp"
+#include "PolyhedronPolyhedronDetector.hpp"
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -135,4 +136,65 @@ TEST_CASE("face-face contacts give a 4-point manifold", "[collision]") {
   const ConvexMesh C = boxMesh(Vec3(0.004, 0.002, 0.002));
   REQUIRE(collide(A, C, R2, Vec3(0, 0, -0.005 - 0.002 * std::sqrt(2.0) + 1e-5), 0, m));
   CHECK(m.count == 2);
+}
+
+TEST_CASE("polyhedron-polyhedron detector: its early rejections drop no touching pair",
+          "[collision]") {
+  // The detector rejects on bounding spheres, then on B's bounding box in A's
+  // frame against A's, before the separating axes; for poses from well apart
+  // to overlapping it must give exactly what the mesh-mesh collision gives.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<Scalar> g;
+  std::uniform_real_distribution<Scalar> u(0, 1);
+  ShapeTable table;
+  table.stride = Polyhedron::RowSize;
+  PolyhedronPolyhedronDetector detector{Params()};
+  int touching = 0, rejected = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    AggregateSpec sa, sb;
+    sa.seed = 900 + std::uint64_t(trial);
+    sb.seed = 1900 + std::uint64_t(trial);
+    sa.size = 0.008;
+    sb.size = 0.003 + 0.00002 * trial;
+    table.data.clear();
+    const auto ra = Polyhedron::rowFromPoints(aggregatePoints(sa), sa.size);
+    const auto rb = Polyhedron::rowFromPoints(aggregatePoints(sb), sb.size);
+    table.addRow(ra);
+    table.addRow(rb);
+    const ConvexMesh& A = Polyhedron::mesh(ra.data());
+    const ConvexMesh& B = Polyhedron::mesh(rb.data());
+    Quat qa(g(rng), g(rng), g(rng), g(rng)), qb(g(rng), g(rng), g(rng), g(rng));
+    qa.normalize();
+    qb.normalize();
+    Vec3 dir(g(rng), g(rng), g(rng));
+    dir.normalize();
+    const Vec3 xa(g(rng), g(rng), g(rng));
+    const Vec3 xb = xa + (0.3 + 0.8 * u(rng)) * (A.radius + B.radius) * dir;
+    BodyStore b;
+    b.resize(2);
+    b.x[0] = xa, b.q[0] = qa, b.shapeRow[0] = 0;
+    b.x[1] = xb, b.q[1] = qb, b.shapeRow[1] = 1;
+    InteractionContext ctx;
+    ctx.bodies = &b;
+    ctx.shapeA = ctx.shapeB = &table;
+    ctx.maxGap = trial % 2 ? 1e-4 : 0.0;
+    std::vector<Contact> store(16);
+    ContactBuffer out(store.data(), store.size());
+    const PairRef pair{0, 1, 0};
+    detector.detect(ctx, &pair, 0, 1, out);
+    const Mat3 Ra = qa.toRotationMatrix(), Rb = qb.toRotationMatrix();
+    Manifold m;
+    const bool hit = collide(A, B, Ra.transpose() * Rb, Ra.transpose() * (xb - xa), ctx.maxGap, m);
+    INFO("trial " << trial);
+    REQUIRE(out.size() == std::size_t(hit ? m.count : 0));
+    for (int k = 0; k < (hit ? m.count : 0); ++k) {
+      CHECK((store[std::size_t(k)].ri + xa - (xa + Ra * m.point[k])).norm() < 1e-14);
+      CHECK(store[std::size_t(k)].n.dot(Ra * m.normal) > 1 - 1e-12);
+      CHECK(store[std::size_t(k)].overlap == m.depth[k]);
+    }
+    touching += hit;
+    rejected += !hit;
+  }
+  CHECK(touching > 50);
+  CHECK(rejected > 50);
 }
