@@ -11,15 +11,17 @@ const std::vector<std::string> kModelKeys{"shape", "density", "density_factor", 
                                           "group"};
 
 void readBehavior(Context& c, DOModel& model, const Entry& e) {
-  const Entry* law = &e;
+  // A copy, not a pointer: the law's entry of a map lives in the MapView,
+  // which ends with the if block.
+  Entry law = e;
   if (e.node.IsMap()) {
     const MapView m(e, {}); // the law's parameters: checked against its specs later
-    law = &m.require("law", "the motion law's name, e.g. prescribed");
+    law = m.require("law", "the motion law's name, e.g. prescribed");
     model.behaviorParams = rawParams(m, {"law"});
   }
-  model.behavior = text(*law, "a motion law name or {law: name, <parameters>}");
-  model.behaviorLoc = law->loc;
-  c.registry.motion(model.behavior, law->loc);
+  model.behavior = text(law, "a motion law name or {law: name, <parameters>}");
+  model.behaviorLoc = law.loc;
+  c.registry.motion(model.behavior, law.loc);
 }
 
 DOModel readModel(Context& c, const Entry& e) {
