@@ -21,6 +21,7 @@ TEST_CASE("timers: detection and solving are parts of the contact phase") {
        "0.5}\n";
   Assembly a = test::harness().assemble(y.str());
   Simulation& s = *a.simulation;
+  const StepTimers before = s.timers(); // assembly's rebuild and impacts are in it
   const auto t0 = std::chrono::steady_clock::now();
   s.advance(200);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -29,5 +30,7 @@ TEST_CASE("timers: detection and solving are parts of the contact phase") {
   CHECK(tm.detect > 0);
   CHECK(tm.solve > 0);
   CHECK(tm.detect + tm.solve <= tm.detectSolve * 1.001);
-  CHECK(tm.detectSolve + tm.motion + tm.neighbours <= wall * 1.01 + 1e-3);
+  const double spent = (tm.detectSolve - before.detectSolve) + (tm.motion - before.motion) +
+                       (tm.neighbours - before.neighbours);
+  CHECK(spent <= wall * 1.01 + 1e-4);
 }

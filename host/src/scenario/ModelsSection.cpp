@@ -11,17 +11,18 @@ const std::vector<std::string> kModelKeys{"shape", "density", "density_factor", 
                                           "group"};
 
 void readBehavior(Context& c, DOModel& model, const Entry& e) {
-  // A copy, not a pointer: the law's entry of a map lives in the MapView,
-  // which ends with the if block.
-  Entry law = e;
-  if (e.node.IsMap()) {
-    const MapView m(e, {}); // the law's parameters: checked against its specs later
-    law = m.require("law", "the motion law's name, e.g. prescribed");
-    model.behaviorParams = rawParams(m, {"law"});
-  }
-  model.behavior = text(law, "a motion law name or {law: name, <parameters>}");
-  model.behaviorLoc = law.loc;
-  c.registry.motion(model.behavior, law.loc);
+  // The law's entry is used inside the MapView's scope (it lives there), and
+  // never assigned: assigning a YAML::Node rebinds the node it refers to, and
+  // would rewrite a behaviour shared through an anchor.
+  const auto setLaw = [&](const Entry& law) {
+    model.behavior = text(law, "a motion law name or {law: name, <parameters>}");
+    model.behaviorLoc = law.loc;
+    c.registry.motion(model.behavior, law.loc);
+  };
+  if (!e.node.IsMap()) return setLaw(e);
+  const MapView m(e, {}); // the law's parameters: checked against its specs later
+  model.behaviorParams = rawParams(m, {"law"});
+  setLaw(m.require("law", "the motion law's name, e.g. prescribed"));
 }
 
 DOModel readModel(Context& c, const Entry& e) {

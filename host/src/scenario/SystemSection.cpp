@@ -48,17 +48,17 @@ void readOutput(SystemParameter& s, const Entry& e) {
 
 void readMediator(Context& c, const Entry& e) {
   SystemParameter& s = c.world.system;
-  // A copy: the name's entry of a map lives in the MapView of the if block.
-  Entry name = e;
+  // The name's entry is used inside the MapView's scope (it lives there).
   if (e.node.IsMap()) {
     const MapView m(e, {"name", "params"});
-    name = m.require("name", "the mediator's name");
+    const Entry& name = m.require("name", "the mediator's name");
     s.mediator = text(name, "a mediator name");
     if (const Entry* p = m.find("params")) s.mediatorParams = rawParams(MapView(*p, {}));
+    c.registry.mediator(s.mediator, name.loc);
   } else {
     s.mediator = text(e, "a mediator name or {name: ..., params: {...}}");
+    c.registry.mediator(s.mediator, e.loc);
   }
-  c.registry.mediator(s.mediator, name.loc);
 }
 
 void readPeriodic(SystemParameter& s, const Entry& e) {
