@@ -22,7 +22,7 @@ std::vector<GroupHistory> Simulation::history() const {
     // Bonds keep their slots in bondIds order across rebuilds.
     const std::size_t mp = G.maxPoints, block = mp * G.stateSize;
     GroupHistory& h = out[g];
-    h.width = block + mp;
+    h.width = G.historyWidth();
     h.rows.reserve(G.bondIds.size() * h.width);
     for (std::size_t p = 0; p < G.bondIds.size(); ++p) {
       h.rows.insert(h.rows.end(), G.state.begin() + std::ptrdiff_t(p * block),
@@ -56,10 +56,10 @@ void Simulation::restore(const RunCounters& c, std::vector<GroupHistory> history
     const std::size_t mp = G.maxPoints, block = mp * G.stateSize;
     if (G.stateSize == 0) continue;
     const std::size_t rows = G.bonded ? G.bondIds.size() : h.keys.size();
-    if (h.width != block + mp || h.rows.size() != rows * h.width)
+    if (h.width != G.historyWidth() || h.rows.size() != rows * h.width)
       throw Error("checkpoint: the contact history of group '" + G.name +
                   "' does not fit its law (" + std::to_string(h.width) + " values per pair, the " +
-                  "law keeps " + std::to_string(block + mp) + ")");
+                  "law keeps " + std::to_string(G.historyWidth()) + ")");
     if (!G.bonded) continue; // searched groups: carried by the next rebuild
     G.state.assign(G.bondIds.size() * block, 0.0);
     G.live.assign(G.bondIds.size() * mp, 0);
@@ -86,7 +86,6 @@ void Simulation::restore(const RunCounters& c, std::vector<GroupHistory> history
       G.live.clear();
     }
   pendingHistory_ = std::move(history);
-  restored_ = true;
 }
 
 } // namespace vedo

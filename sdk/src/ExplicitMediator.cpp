@@ -16,7 +16,7 @@ void ExplicitMediator::run(Simulation& sim, RunObserver& obs) {
     const std::uint64_t s = sim.stepIndex(), every = sim.outputInterval();
     const std::uint64_t nextOut = std::min(sim.totalSteps(), (s / every + 1) * every);
     sim.advance(std::min<std::uint64_t>(64, nextOut - s));
-    if (sim.stepIndex() % every == 0 || sim.stepIndex() == sim.totalSteps()) obs.sample(sim);
+    if (sim.isOutputStep()) obs.sample(sim);
     obs.progress(sim);
   }
 }

@@ -118,7 +118,7 @@ GroupHistory Simulation::collectHistory(std::size_t g) const {
   const InteractionGroup& G = groups[g];
   GroupHistory h;
   const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
-  h.width = block + G.maxPoints;
+  h.width = G.historyWidth();
   std::vector<std::pair<std::uint64_t, std::size_t>> live; // key, pair
   for (std::size_t p = 0; p < G.pairs.size(); ++p) {
     bool any = false;
@@ -146,10 +146,9 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
   // as a table sorted by key that the new pairs look up by binary search.
   // After a restore the table comes from the checkpoint.
   std::vector<GroupHistory> carried(groups.size());
-  if (restored_) {
+  if (!pendingHistory_.empty()) {
     carried = std::move(pendingHistory_);
     pendingHistory_.clear();
-    restored_ = false;
   } else {
     for (std::size_t g = 0; g < groups.size(); ++g)
       if (!groups[g].bonded && groups[g].stateSize > 0) carried[g] = collectHistory(g);
@@ -215,7 +214,7 @@ void Simulation::computeImpacts() {
   const int nt = totalPairs > 16 * kChunk ? int(scratch_.size()) : 1;
   // Contacts are kept only on the steps that will be written: the records
   // themselves live in chunk buffers and are gone after the batch.
-  const bool capture = captureContacts_ && (step_ % outEvery_ == 0 || step_ == nSteps_);
+  const bool capture = captureContacts_ && isOutputStep();
   for (auto& s : scratch_) {
     s->totals.assign(groups.size(), SolveTotals{});
     s->records.assign(groups.size(), 0);

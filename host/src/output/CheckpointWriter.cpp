@@ -23,12 +23,12 @@ CheckpointWriter::CheckpointWriter(h5::Location& file, const Simulation& sim, st
   torque_ = cp.createExtendible<double>("torque", {n_, 3}, {1, chunkRows, 3}, c);
   reference_ = cp.createExtendible<double>("reference_position", {n_, 3}, {1, chunkRows, 3}, c);
   h5::Group gs = cp.createGroup("groups");
-  const auto history = sim.history();
   for (std::size_t g = 0; g < sim.groups.size(); ++g) {
+    const InteractionGroup& G = sim.groups[g];
     h5::Group one = gs.createGroup(std::to_string(g));
-    one.setAttribute("name", sim.groups[g].name);
+    one.setAttribute("name", G.name);
     Group out;
-    out.width = history[g].width;
+    out.width = G.historyWidth();
     one.setAttribute("width", std::uint64_t(out.width));
     out.offset = one.createExtendible<std::uint64_t>("offset", {}, {kRowsChunk});
     out.count = one.createExtendible<std::uint64_t>("count", {}, {kRowsChunk});
@@ -86,11 +86,9 @@ void CheckpointWriter::rollback(std::uint64_t frames) {
   for (Group& G : groups_) {
     // Offsets of the frames kept say where their rows end.
     std::uint64_t keep = 0;
-    if (frames > 0 && G.offset.dims().at(0) >= frames) {
-      std::vector<std::uint64_t> off = G.offset.read<std::uint64_t>(),
-                                 cnt = G.count.read<std::uint64_t>();
-      keep = off[frames - 1] + cnt[frames - 1];
-    }
+    if (frames > 0 && G.offset.dims().at(0) >= frames)
+      keep = G.offset.readRows<std::uint64_t>(frames - 1, 1).at(0) +
+             G.count.readRows<std::uint64_t>(frames - 1, 1).at(0);
     G.offset.resize(frames);
     G.count.resize(frames);
     G.rows.resize(keep);

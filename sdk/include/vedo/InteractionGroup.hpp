@@ -32,6 +32,11 @@ struct InteractionGroup {
   std::uint64_t contactsNow = 0; // records handed to the solver, last step
 
   std::size_t slots() const { return pairs.size() * maxPoints; }
+  // Values per pair in a checkpoint's history (GroupHistory): the state
+  // block, then the live flags; 0 for a law without state.
+  std::size_t historyWidth() const {
+    return stateSize == 0 ? 0 : std::size_t(maxPoints) * (stateSize + 1);
+  }
 };
 
 } // namespace vedo

@@ -117,6 +117,8 @@ public:
   Scalar dt() const { return dt_; }
   std::uint64_t totalSteps() const { return nSteps_; }
   std::uint64_t outputInterval() const { return outEvery_; }
+  // The current step is one the mediator writes: every outputInterval() steps and the last.
+  bool isOutputStep() const { return step_ % outEvery_ == 0 || step_ == nSteps_; }
   const Vec3& fieldAcceleration() const { return field_; }
 
   Energies energies() const;
@@ -161,9 +163,7 @@ public:
   // then takes the same steps, bit for bit, as the run that wrote it.
   void setCheckpointing(bool on) { checkpointing_ = on; }
   bool checkpointing() const { return checkpointing_; }
-  bool isCheckpointStep() const {
-    return checkpointing_ && (step_ % outEvery_ == 0 || step_ == nSteps_);
-  }
+  bool isCheckpointStep() const { return checkpointing_ && isOutputStep(); }
   std::vector<GroupHistory> history() const;
   RunCounters counters() const;
   // Continue from a checkpoint: the body arrays (x, v, q, w, f, t, x0) are
@@ -227,10 +227,9 @@ private:
   std::uint64_t removed_ = 0;
   RelaxReport relax_;
   bool checkpointing_ = false;
-  // Set by restore(): the history the next rebuild starts from instead of
-  // the (absent) pair lists.
+  // Set by restore() (one entry per group): the history the next rebuild
+  // starts from instead of the (absent) pair lists; empty otherwise.
   std::vector<GroupHistory> pendingHistory_;
-  bool restored_ = false;
   struct ThreadScratch;
   std::vector<std::unique_ptr<ThreadScratch>> scratch_;
 };
