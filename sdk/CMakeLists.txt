@@ -10,6 +10,7 @@ add_library(vedo-sdk SHARED
   src/Generators.cpp
   src/BroadPhase.cpp
   src/Simulation.cpp
+  src/Stepping.cpp
   src/Assembler.cpp
   src/BuiltinMotion.cpp
   src/ConstrainedMotion.cpp

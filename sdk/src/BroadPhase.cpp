@@ -34,17 +34,28 @@ void BroadPhase::setLookup(std::vector<int> lookup, std::size_t nShapes, std::si
 
 bool BroadPhase::moved(const BodyStore& b) const {
   if (ref_.size() != b.size()) return true;
-  const Scalar limit = 0.25 * s_.skin * s_.skin;
   const std::size_t n = b.size();
   int any = 0;
-#pragma omp parallel for schedule(static) reduction(| : any) if (n > 8192)
-  for (std::size_t k = 0; k < n; ++k) {
+#pragma omp parallel reduction(| : any) if (n > 8192)
+  {
+    const std::size_t nt = std::size_t(omp_get_num_threads()),
+                      t = std::size_t(omp_get_thread_num());
+    any = movedWithin(b, Index(n * t / nt), Index(n * (t + 1) / nt));
+  }
+  return any;
+}
+
+bool BroadPhase::movedWithin(const BodyStore& b, Index lo, Index hi) const {
+  if (ref_.size() != b.size()) return true;
+  const Scalar limit = 0.25 * s_.skin * s_.skin;
+  bool any = false;
+  for (Index k = lo; k < hi; ++k)
     // NaN compares false, so a non-finite position also triggers a rebuild,
     // where the health check names it.
-    if (!((b.x[k] - ref_[k]).squaredNorm() <= limit)) any = 1;
-  }
+    any |= !((b.x[k] - ref_[k]).squaredNorm() <= limit);
   if (any) return true;
   for (Index k : large_) {
+    if (k < lo || k >= hi) continue;
     const Scalar r = b.radius[k];
     const Scalar c = std::min<Scalar>(1.0, std::abs(b.q[k].dot(refQ_[k])));
     const Scalar angle = 2 * std::acos(c);
@@ -272,6 +283,24 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
                                        {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
                                        {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
     const Vec3 L = s_.hi - s_.lo;
+    // The stencil as offsets in the cell index, for cells away from the grid's
+    // faces (most of them): no bounds, no periodic images.
+    std::int64_t offset[13];
+    for (int k = 0; k < 13; ++k)
+      offset[k] = (stencil[k][2] * dims[1] + stencil[k][1]) * dims[0] + stencil[k][0];
+    // Only a candidate within the largest reach any pair can have is looked
+    // up (its group, its own reach): most candidates in the stencil are not.
+    const Scalar reachMax = rmax + margin + gapMax;
+    // Tests j as a neighbour of i seen at xi; returns nothing, emits the pair.
+    const auto consider = [&](Index i, const Vec3& xi, Index j, std::uint32_t image) {
+      const Scalar d2 = (xi - b.x[j]).squaredNorm();
+      const Scalar outer = b.radius[i] + reachMax;
+      if (!(d2 < outer * outer)) return;
+      const Scalar gmax = gapOf(i, j);
+      if (gmax < 0) return;
+      const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
+      if (d2 < reach * reach) emit(i, j, image);
+    };
     // Walk the bodies in memory order (Morton order after a re-sort), so that
     // the pair list is ordered by i and the detector's accesses stay local.
 #pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
@@ -281,14 +310,19 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       const std::int64_t cx = std::int64_t(c % std::size_t(dims[0]));
       const std::int64_t cy = std::int64_t((c / std::size_t(dims[0])) % std::size_t(dims[1]));
       const std::int64_t cz = std::int64_t(c / std::size_t(dims[0] * dims[1]));
+      const Vec3& xi0 = b.x[i];
       // Same cell: bodies after i (cells list their bodies in index order).
       for (std::size_t e = cellStart_[c]; e < cellStart_[c + 1]; ++e) {
         const Index j = cellBodies_[e];
-        if (j <= i) continue;
-        const Scalar gmax = gapOf(i, j);
-        if (gmax < 0) continue;
-        const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
-        if ((b.x[i] - b.x[j]).squaredNorm() < reach * reach) emit(i, j, 0);
+        if (j > i) consider(i, xi0, j, 0);
+      }
+      if (cx > 0 && cy > 0 && cz > 0 && cx + 1 < dims[0] && cy + 1 < dims[1] && cz + 1 < dims[2]) {
+        for (const std::int64_t off : offset) {
+          const std::size_t c2 = std::size_t(std::int64_t(c) + off);
+          for (std::size_t e = cellStart_[c2]; e < cellStart_[c2 + 1]; ++e)
+            consider(i, xi0, cellBodies_[e], 0);
+        }
+        continue;
       }
       for (const auto& st : stencil) {
         std::int64_t nc[3] = {cx + st[0], cy + st[1], cz + st[2]};
@@ -309,13 +343,8 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         const std::size_t c2 = std::size_t((nc[2] * dims[1] + nc[1]) * dims[0] + nc[0]);
         const std::uint32_t image = imageIndex(shift[0], shift[1], shift[2]);
         const Vec3 xi = b.x[i] - Vec3(shift[0] * L.x(), shift[1] * L.y(), shift[2] * L.z());
-        for (std::size_t e = cellStart_[c2]; e < cellStart_[c2 + 1]; ++e) {
-          const Index j = cellBodies_[e];
-          const Scalar gmax = gapOf(i, j);
-          if (gmax < 0) continue;
-          const Scalar reach = b.radius[i] + b.radius[j] + margin + gmax;
-          if ((xi - b.x[j]).squaredNorm() < reach * reach) emit(i, j, image);
-        }
+        for (std::size_t e = cellStart_[c2]; e < cellStart_[c2 + 1]; ++e)
+          consider(i, xi, cellBodies_[e], image);
       }
     }
   }
@@ -323,16 +352,29 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
   join();
 
   // Large bodies against small ones by surface distance, and among themselves.
-  for (Index L : large_) {
-    const ShapeKind& sk = shapes[b.shape[L]];
-    const Scalar* row = sk.table.row(b.shapeRow[L]);
+  // One pass over the small bodies for all the large ones: the pairs come out
+  // ordered by the small body, as the pair lists want them.
+  if (!large_.empty() && !small_.empty()) {
+    struct Surface {
+      Index k;
+      const DiscreteObjectType* type;
+      const Scalar* row;
+    };
+    std::vector<Surface> surfaces;
+    for (Index L : large_) {
+      const ShapeKind& sk = shapes[b.shape[L]];
+      surfaces.push_back({L, sk.type.get(), sk.table.row(b.shapeRow[L])});
+    }
 #pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
     for (std::size_t k = 0; k < small_.size(); ++k) {
       const Index s = small_[k];
-      const Scalar gmax = gapOf(s, L);
-      if (gmax < 0) continue;
-      if (b.invMass[s] == 0 && b.invMass[L] == 0) continue;
-      if (sk.type->surfaceDistance(b, L, row, b.x[s]) < b.radius[s] + margin + gmax) emit(s, L, 0);
+      for (const Surface& L : surfaces) {
+        const Scalar gmax = gapOf(s, L.k);
+        if (gmax < 0) continue;
+        if (b.invMass[s] == 0 && b.invMass[L.k] == 0) continue;
+        if (L.type->surfaceDistance(b, L.k, L.row, b.x[s]) < b.radius[s] + margin + gmax)
+          emit(s, L.k, 0);
+      }
     }
     join();
   }

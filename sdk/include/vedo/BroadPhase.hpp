@@ -35,6 +35,8 @@ public:
 
   // True when some body moved more than skin/2 since the last build.
   bool moved(const BodyStore& b) const;
+  // The same for the bodies [lo, hi) (and the large ones among them).
+  bool movedWithin(const BodyStore& b, Index lo, Index hi) const;
   // Spatial (Morton) order of the bodies, for cache locality.
   std::vector<Index> mortonOrder(const BodyStore& b) const;
   // Puts bodies back into the periodic cell.

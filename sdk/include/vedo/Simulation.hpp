@@ -199,6 +199,19 @@ private:
   enum class Half { First, Second, SecondThenFirst };
   void moveBodies(Half half);
   void round(bool fusedStart);
+  // Stepping.cpp: the split of a step's work between threads and the fused
+  // loop that runs rounds in one parallel region until a rebuild is due.
+  struct Partition;
+  void partitionWork();
+  void ensurePartition();
+  MotionContext contextAt(std::uint64_t step, Scalar t) const;
+  bool isOutputStepAt(std::uint64_t s) const { return s % outEvery_ == 0 || s == nSteps_; }
+  Scalar moveOwn(int tid, Half half, bool outerBodies, std::uint64_t step, Scalar t);
+  void contactPhase(int tid, std::uint64_t step, Scalar t, bool capture);
+  void applyRemote(int tid);
+  void finishImpacts(int nt, bool capture, std::uint64_t step);
+  std::uint64_t fusedRounds(std::uint64_t maxRounds, bool fusedStart);
+  void checkOverlap(bool completeStep);
   void checkHealth();
   void rebuildIdMap();
   void keepContacts(const Contact* rec, std::size_t n, std::uint32_t group,
@@ -235,6 +248,7 @@ private:
   std::vector<GroupHistory> pendingHistory_;
   struct ThreadScratch;
   std::vector<std::unique_ptr<ThreadScratch>> scratch_;
+  std::unique_ptr<Partition> part_;
 };
 
 } // namespace vedo

@@ -1,0 +1,61 @@
+// The kernel's per-thread working memory and the split of a step's work
+// between threads (Stepping.cpp). Internal to the SDK: not installed.
+#pragma once
+
+#include "vedo/Simulation.hpp"
+
+#include <chrono>
+#include <exception>
+#include <vector>
+
+namespace vedo {
+
+using StepClock = std::chrono::steady_clock;
+inline double secondsSince(StepClock::time_point t0) {
+  return std::chrono::duration<double>(StepClock::now() - t0).count();
+}
+
+// What the bodies of a model feel: the fields on their unscaled mass plus the
+// model's own constant force (see MotionKind).
+inline Vec3 modelAcceleration(const MotionKind& m, const Vec3& field) {
+  return m.fieldScale * field + m.ownAcceleration;
+}
+
+// Aligned so that two threads' scratch never share a cache line.
+struct alignas(128) Simulation::ThreadScratch {
+  std::vector<Contact> contacts;
+  std::vector<std::uint8_t> wasLive;
+  // Impacts on bodies another thread owns, applied by the owner after a barrier.
+  struct Remote {
+    Index k;
+    Vec3 f, t;
+  };
+  std::vector<Remote> remote;
+  std::vector<SolveTotals> totals;
+  std::vector<std::uint64_t> records;
+  std::vector<ContactSample> captured;  // this step's contacts, when captured
+  double detectTime = 0, solveTime = 0; // seconds inside detectors / solvers this step
+  Scalar worst = 0;
+  Index worstI = kNoIndex, worstJ = kNoIndex;
+  Scalar exchanged = 0; // returned by the motion laws on this thread's bodies
+  std::exception_ptr error;
+  // What this thread tells the others at the next barrier of the fused loop
+  // (written just before it, read just after it, so never while written).
+  bool stopX = false, stopY = false, movedY = false;
+};
+
+// Thread t owns the bodies [bodyLo[t], bodyLo[t+1]) and, in each searched
+// group, the pairs whose first body it owns (pair lists are sorted by i);
+// bonded groups are split evenly by bond. Its "outer" bodies are those another
+// thread reads or pushes during the contact phase; the others are "inner".
+struct Simulation::Partition {
+  int nt = 1;
+  std::size_t bodies = 0;                       // body count it was made for
+  std::vector<Index> bodyLo;                    // [nt + 1]
+  std::vector<std::vector<std::size_t>> pairLo; // [group][nt + 1]
+  std::vector<std::size_t> pairCount;           // [group], to notice a stale split
+  // [thread][motion kind]: the thread's inner and outer bodies of that kind.
+  std::vector<std::vector<std::vector<Index>>> inner, outer;
+};
+
+} // namespace vedo

@@ -1,0 +1,635 @@
+// How a step's work is shared between threads, and the loop that runs the
+// steps between two neighbour rebuilds inside one parallel region.
+//
+// Thread t owns a contiguous range of bodies (a region of space: bodies are in
+// Morton order) and the pairs whose first body it owns (pair lists are sorted
+// by i). The same thread moves its bodies and computes their contacts, so a
+// body's data stays in one core's cache from phase to phase. It writes impacts
+// on its own bodies directly and queues the few on others' bodies for their
+// owners, who add them in thread order after a barrier: no locks, no atomics,
+// and every sum is the same from run to run for a given thread count.
+//
+// In the fused loop (advance), a thread moves its inner bodies (those no other
+// thread reads or pushes during contacts) as soon as its own contacts are done,
+// while the others finish theirs; only its outer bodies wait for the barrier.
+// Two barriers per step and no fork: at 10 000 bodies a step is 0.1 ms, and
+// forking a team costs several microseconds on a virtual machine.
+#include "StepScratch.hpp"
+
+#include "vedo/Error.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace vedo {
+
+namespace {
+// Pairs per batch call: small enough that the records stay in L1/L2 between
+// the detector writing them and the solver reading them.
+constexpr std::size_t kChunk = 256;
+
+// A detector must write its records in pair order (ContactDetector::detect);
+// the history bookkeeping relies on it.
+[[noreturn]] __attribute__((noinline, cold)) void detectorOutOfOrder(const InteractionGroup& G) {
+  throw SimulationFault("the contact detector of interaction group '" + G.name +
+                        "' wrote its contact records out of pair order (or twice for one pair); "
+                        "a detector must write them in the order of the pairs it is given");
+}
+} // namespace
+
+Simulation::Simulation() : part_(std::make_unique<Partition>()) {}
+Simulation::~Simulation() = default;
+
+int Simulation::threads() const {
+  return omp_get_max_threads();
+}
+
+void Simulation::initialize() {
+  const int nt = threads();
+  scratch_.clear();
+  for (int k = 0; k < nt; ++k) scratch_.push_back(std::make_unique<ThreadScratch>());
+  broad_.classify(bodies);
+  rebuildIdMap();
+  refreshNeighbours(true);
+  computeImpacts();
+}
+
+void Simulation::partitionWork() {
+  Partition& P = *part_;
+  const std::size_t n = bodies.size();
+  std::size_t totalPairs = 0;
+  for (const auto& g : groups) totalPairs += g.pairs.size();
+  // Below a few chunks of work, or a few thousand bodies, sharing costs more
+  // than it saves.
+  const int nt = (n > 4096 || totalPairs > 16 * kChunk) ? std::max(1, int(scratch_.size())) : 1;
+  P.nt = nt;
+  P.bodies = n;
+  P.bodyLo.assign(std::size_t(nt) + 1, Index(n));
+  P.bodyLo[0] = 0;
+  P.pairLo.assign(groups.size(), std::vector<std::size_t>(std::size_t(nt) + 1, 0));
+  P.pairCount.resize(groups.size());
+  const auto byI = [](const PairRef& a, Index v) { return a.i < v; };
+  if (nt > 1) {
+    // Bodies are split so that each thread has about the same work in a step:
+    // its bodies' motion, its pairs and its touching contacts, in the costs
+    // measured on the settle benchmark (8 ns a body, 3.5 a pair, 8.5 a
+    // contact). Searched groups are sorted by i, so the work before body k is
+    // a few binary searches and a running count of live contacts.
+    std::vector<std::vector<std::size_t>> livePrefix(groups.size());
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const InteractionGroup& G = groups[g];
+      if (G.bonded) continue;
+      std::vector<std::size_t>& lp = livePrefix[g];
+      lp.assign(G.pairs.size() + 1, 0);
+      for (std::size_t p = 0; p < G.pairs.size(); ++p) {
+        bool any = false;
+        for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
+        lp[p + 1] = lp[p] + (any ? 1 : 0);
+      }
+    }
+    const auto workBefore = [&](Index k) {
+      double w = 8.0 * double(k);
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        const InteractionGroup& G = groups[g];
+        if (G.bonded) continue;
+        const std::size_t p =
+            std::size_t(std::lower_bound(G.pairs.begin(), G.pairs.end(), k, byI) - G.pairs.begin());
+        w += 3.5 * double(p) + 8.5 * double(livePrefix[g][p]);
+      }
+      return w;
+    };
+    const double total = workBefore(Index(n));
+    for (int t = 1; t < nt; ++t) {
+      const double target = total * double(t) / double(nt);
+      Index a = P.bodyLo[std::size_t(t) - 1], b = Index(n);
+      while (a < b) { // first k with workBefore(k) >= target
+        const Index mid = a + (b - a) / 2;
+        if (workBefore(mid) < target)
+          a = mid + 1;
+        else
+          b = mid;
+      }
+      P.bodyLo[std::size_t(t)] = a;
+    }
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const InteractionGroup& G = groups[g];
+    const std::size_t np = G.pairs.size();
+    std::vector<std::size_t>& lo = P.pairLo[g];
+    P.pairCount[g] = np;
+    lo[std::size_t(nt)] = np;
+    for (int t = 1; t < nt; ++t)
+      lo[std::size_t(t)] = G.bonded ? np * std::size_t(t) / std::size_t(nt)
+                                    : std::size_t(std::lower_bound(G.pairs.begin(), G.pairs.end(),
+                                                                   P.bodyLo[std::size_t(t)], byI) -
+                                                  G.pairs.begin());
+  }
+  P.inner.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
+  P.outer.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
+  if (nt == 1) return; // one thread moves the models' body lists as they are
+
+  // The bodies each thread touches but does not own.
+  std::vector<std::vector<Index>> touched(static_cast<std::size_t>(nt));
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
+    std::vector<Index>& out = touched[std::size_t(tid)];
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const InteractionGroup& G = groups[g];
+      for (std::size_t p = P.pairLo[g][std::size_t(tid)]; p < P.pairLo[g][std::size_t(tid) + 1];
+           ++p) {
+        const PairRef& q = G.pairs[p];
+        if (q.i < lo || q.i >= hi) out.push_back(q.i);
+        if (q.j < lo || q.j >= hi) out.push_back(q.j);
+      }
+    }
+  }
+  std::vector<std::uint8_t> isOuter(n, 0);
+  for (const auto& v : touched)
+    for (Index k : v) isOuter[k] = 1;
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      const std::vector<Index>& all = motions[m].bodies; // in index order (rebuildIdMap)
+      auto it = std::lower_bound(all.begin(), all.end(), lo);
+      for (; it != all.end() && *it < hi; ++it)
+        (isOuter[*it] ? P.outer : P.inner)[std::size_t(tid)][m].push_back(*it);
+    }
+  }
+}
+
+void Simulation::ensurePartition() {
+  const Partition& P = *part_;
+  bool stale = P.bodies != bodies.size() || P.pairCount.size() != groups.size() ||
+               P.nt > int(scratch_.size());
+  for (std::size_t g = 0; !stale && g < groups.size(); ++g)
+    stale = P.pairCount[g] != groups[g].pairs.size();
+  if (stale) partitionWork();
+}
+
+MotionContext Simulation::contextAt(std::uint64_t step, Scalar t) const {
+  MotionContext c;
+  c.t = t;
+  c.dt = dt_;
+  c.step = step;
+  c.fieldAcceleration = field_;
+  c.seed = seed_;
+  return c;
+}
+
+MotionContext Simulation::motionContext() const {
+  return contextAt(step_, t_);
+}
+
+// The half (or fused halves) of velocity Verlet for the bodies thread tid owns:
+// all of them with one thread, else its inner or its outer ones.
+Scalar Simulation::moveOwn(int tid, Half half, bool outerBodies, std::uint64_t step, Scalar t) {
+  const Partition& P = *part_;
+  const MotionContext mc = contextAt(step, t);
+  MotionContext prev = contextAt(step ? step - 1 : 0, t - dt_);
+  MotionContext mcm = mc, prevm = prev;
+  Scalar sum = 0;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const MotionKind& M = motions[m];
+    const std::vector<Index>& ids =
+        P.nt == 1 ? M.bodies : (outerBodies ? P.outer : P.inner)[std::size_t(tid)][m];
+    if (ids.empty() || (P.nt == 1 && outerBodies)) continue;
+    mcm.fieldAcceleration = modelAcceleration(M, mc.fieldAcceleration);
+    prevm.fieldAcceleration = modelAcceleration(M, prev.fieldAcceleration);
+    switch (half) {
+    case Half::First:
+      sum += M.motion->kickDrift(mcm, bodies, ids.data(), ids.size());
+      break;
+    case Half::Second:
+      sum += M.motion->kick(prevm, bodies, ids.data(), ids.size());
+      break;
+    default:
+      sum += M.motion->kickKickDrift(prevm, mcm, bodies, ids.data(), ids.size());
+    }
+  }
+  return sum;
+}
+
+void Simulation::moveBodies(Half half) {
+  const auto t0 = StepClock::now();
+  ensurePartition();
+  const int nt = part_->nt;
+  auto work = [&](int tid) {
+    ThreadScratch& S = *scratch_[std::size_t(tid)];
+    S.exchanged = 0;
+    S.error = nullptr;
+    try {
+      S.exchanged = moveOwn(tid, half, false, step_, t_) + moveOwn(tid, half, true, step_, t_);
+    } catch (...) {
+      S.error = std::current_exception();
+    }
+  };
+  if (nt > 1) {
+#pragma omp parallel num_threads(nt)
+    work(omp_get_thread_num());
+  } else {
+    work(0);
+  }
+  // In thread order: the same sum in every run.
+  for (int k = 0; k < nt; ++k) {
+    const ThreadScratch& S = *scratch_[std::size_t(k)];
+    if (S.error) std::rethrow_exception(S.error);
+    exchanged_ += S.exchanged;
+  }
+  // Until the second half kick the velocities are half a step behind (the
+  // zone of interest books a removed body's energy at the full step).
+  midStep_ = half != Half::Second;
+  timers_.motion += secondsSince(t0);
+}
+
+void Simulation::contactPhase(int tid, std::uint64_t step, Scalar t, bool capture) {
+  const Partition& P = *part_;
+  ThreadScratch& S = *scratch_[std::size_t(tid)];
+  S.totals.assign(groups.size(), SolveTotals{});
+  S.records.assign(groups.size(), 0);
+  S.captured.clear();
+  S.detectTime = S.solveTime = 0;
+  S.worst = 0;
+  S.worstI = S.worstJ = kNoIndex;
+  S.error = nullptr;
+  S.remote.clear();
+  const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
+  Vec3* F = bodies.f.data();
+  Vec3* T = bodies.t.data();
+  std::fill(F + lo, F + hi, Vec3::Zero());
+  std::fill(T + lo, T + hi, Vec3::Zero());
+  const Scalar* radius = bodies.radius.data();
+  // Overlaps below half the stop limit need no closer look; below that
+  // limit for the smallest body in the system, not even the radii.
+  const Scalar overlapWatch = 0.5 * maxOverlapRatio_;
+  const Scalar quickWatch = overlapWatch * minRadius_;
+  auto add = [&](Index k, const Vec3& f, const Vec3& tq) {
+    if (k >= lo && k < hi) {
+      F[k] += f;
+      T[k] += tq;
+    } else {
+      S.remote.push_back({k, f, tq});
+    }
+  };
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    InteractionGroup& G = groups[g];
+    const std::size_t p0 = P.pairLo[g][std::size_t(tid)], p1 = P.pairLo[g][std::size_t(tid) + 1];
+    const unsigned mp = G.maxPoints, ss = G.stateSize;
+    if (S.contacts.size() < kChunk * mp) S.contacts.resize(kChunk * mp);
+    if (S.wasLive.size() < kChunk * mp) S.wasLive.resize(kChunk * mp);
+    InteractionContext ctx;
+    ctx.bodies = &bodies;
+    ctx.shapeA = &shapes[G.shapeA].table;
+    ctx.shapeB = &shapes[G.shapeB].table;
+    ctx.images = broad_.images().data();
+    ctx.t = t;
+    ctx.dt = dt_;
+    ctx.step = step;
+    ctx.maxGap = G.maxGap;
+    for (std::size_t base = p0; base < p1 && !S.error; base += kChunk) {
+      try {
+        const std::size_t cnt = std::min(kChunk, p1 - base);
+        ContactBuffer buf(S.contacts.data(), kChunk * mp);
+        // Three clock reads per chunk of 256 pairs: < 1 % of the dense case.
+        const auto tDetect = StepClock::now();
+        G.detector->detect(ctx, G.pairs.data() + base, Index(base), cnt, buf);
+        S.detectTime += secondsSince(tDetect);
+        Contact* rec = buf.data();
+        const std::size_t nr = buf.size();
+        const std::size_t s0 = base * mp, ns = cnt * mp;
+        const bool merged = ss > 0 && mp == 1;
+        if (merged) {
+          // One point per pair: slots are pair indices and the records come
+          // in pair order, so one walk over the chunk's slots finds the new
+          // contacts (fresh history) and the ended ones (history dropped)
+          // without a copy of the flags. A contact that ended has no record,
+          // so dropping its history before the solve is the same as after.
+          std::size_t r = 0;
+          for (std::size_t k = s0; k < s0 + ns; ++k) {
+            Scalar* st = G.state.data() + k * ss;
+            if (r < nr && rec[r].slot == k) {
+              if (!G.live[k]) {
+                std::fill(st, st + ss, 0.0);
+                G.solver->onCreate(ctx, rec[r], st);
+                G.live[k] = 1;
+              }
+              ++r;
+            } else if (G.live[k]) {
+              std::fill(st, st + ss, 0.0);
+              G.live[k] = 0;
+            }
+          }
+          if (r != nr) detectorOutOfOrder(G);
+        } else if (ss > 0) {
+          std::copy(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns),
+                    S.wasLive.begin());
+          std::fill(G.live.begin() + std::ptrdiff_t(s0), G.live.begin() + std::ptrdiff_t(s0 + ns),
+                    0);
+          for (std::size_t r = 0; r < nr; ++r) {
+            const Index sl = rec[r].slot;
+            if (!S.wasLive[sl - s0]) {
+              Scalar* st = G.state.data() + std::size_t(sl) * ss;
+              std::fill(st, st + ss, 0.0);
+              G.solver->onCreate(ctx, rec[r], st);
+            }
+            G.live[sl] = 1;
+          }
+        }
+        const auto tSolve = StepClock::now();
+        G.solver->solve(ctx, rec, nr, G.state.data(), S.totals[g]);
+        S.solveTime += secondsSince(tSolve);
+        if (ss > 0 && !merged) {
+          // Contacts that ended lose their history.
+          for (std::size_t k = 0; k < ns; ++k)
+            if (S.wasLive[k] && !G.live[s0 + k]) {
+              Scalar* st = G.state.data() + (s0 + k) * ss;
+              std::fill(st, st + ss, 0.0);
+            }
+        }
+        S.records[g] += nr;
+        if (capture) keepContacts(rec, nr, std::uint32_t(g), S.captured);
+        const bool checkOverlap = !G.bonded;
+        for (std::size_t r = 0; r < nr; ++r) {
+          const Contact& k = rec[r];
+          add(k.i, k.force, k.ri.cross(k.force) + k.couple);
+          add(k.j, -k.force, -(k.rj.cross(k.force) + k.couple));
+          // Division-free test first: only a suspicious overlap is measured.
+          if (checkOverlap && !(k.overlap <= quickWatch) &&
+              !(k.overlap <= overlapWatch * std::min(radius[k.i], radius[k.j]))) {
+            const Scalar ratio = k.overlap / std::min(radius[k.i], radius[k.j]);
+            if (!(ratio <= S.worst)) {
+              S.worst = ratio;
+              S.worstI = k.i;
+              S.worstJ = k.j;
+            }
+          }
+        }
+      } catch (...) {
+        S.error = std::current_exception();
+      }
+    }
+  }
+}
+
+void Simulation::applyRemote(int tid) {
+  const Partition& P = *part_;
+  const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
+  Vec3* F = bodies.f.data();
+  Vec3* T = bodies.t.data();
+  // Queued impacts, applied by each owner in thread order.
+  for (int o = 0; o < P.nt; ++o)
+    for (const auto& r : scratch_[std::size_t(o)]->remote)
+      if (r.k >= lo && r.k < hi) {
+        F[r.k] += r.f;
+        T[r.k] += r.t;
+      }
+}
+
+void Simulation::finishImpacts(int nt, bool capture, std::uint64_t step) {
+  worstOverlap_ = 0;
+  worstI_ = worstJ_ = kNoIndex;
+  for (auto& g : groups) {
+    g.totals = SolveTotals{};
+    g.contactsNow = 0;
+  }
+  for (int k = 0; k < nt; ++k) {
+    auto& s = scratch_[std::size_t(k)];
+    if (s->error) std::rethrow_exception(s->error);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      groups[g].totals.add(s->totals[g]);
+      groups[g].contactsNow += s->records[g];
+    }
+    if (!(s->worst <= worstOverlap_)) {
+      worstOverlap_ = s->worst;
+      worstI_ = s->worstI;
+      worstJ_ = s->worstJ;
+    }
+  }
+  for (auto& g : groups) dissipated_ += g.totals.dissipated;
+  // Per-thread means: with nt threads working side by side, the wall time
+  // each phase took.
+  for (int k = 0; k < nt; ++k) {
+    timers_.detect += scratch_[std::size_t(k)]->detectTime / nt;
+    timers_.solve += scratch_[std::size_t(k)]->solveTime / nt;
+  }
+  if (capture) {
+    captured_.clear();
+    std::size_t total = 0;
+    for (int k = 0; k < nt; ++k) total += scratch_[std::size_t(k)]->captured.size();
+    captured_.reserve(total);
+    // In thread order: the same order in every run.
+    for (int k = 0; k < nt; ++k) {
+      const auto& c = scratch_[std::size_t(k)]->captured;
+      captured_.insert(captured_.end(), c.begin(), c.end());
+    }
+    capturedStep_ = step;
+  }
+}
+
+void Simulation::computeImpacts() {
+  const auto t0 = StepClock::now();
+  ensurePartition();
+  const int nt = part_->nt;
+  // Contacts are kept only on the steps that will be written: the records
+  // themselves live in chunk buffers and are gone after the batch.
+  const bool capture = captureContacts_ && isOutputStep();
+  if (nt > 1) {
+#pragma omp parallel num_threads(nt)
+    {
+      const int tid = omp_get_thread_num();
+      contactPhase(tid, step_, t_, capture);
+#pragma omp barrier
+      applyRemote(tid);
+    }
+  } else {
+    contactPhase(0, step_, t_, capture);
+  }
+  finishImpacts(nt, capture, step_);
+  timers_.detectSolve += secondsSince(t0);
+}
+
+void Simulation::checkOverlap(bool completeStep) {
+  if (!(worstOverlap_ > maxOverlapRatio_)) return;
+  // Complete the step so that the reported state is consistent.
+  if (completeStep) moveBodies(Half::Second);
+  std::ostringstream s;
+  s << "step " << step_ << ", t = " << t_ << " s: bodies " << bodies.id[worstI_] << " and "
+    << bodies.id[worstJ_] << " overlap by " << worstOverlap_
+    << " of the smaller radius (limit max_overlap_ratio = " << maxOverlapRatio_
+    << "); the time step is probably too large for the stiffness";
+  throw SimulationFault(s.str());
+}
+
+void Simulation::step() {
+  round(false);
+  moveBodies(Half::Second);
+}
+
+// Fig. 10 of the paper, in velocity-Verlet form: the first half kick and
+// drift use the impacts of the previous round, then contact status is
+// refreshed and impacts (contacts, then fields inside the motion laws) are
+// computed at the new positions; the second half kick completes the move
+// (done by the caller, possibly fused with the next round's first half).
+void Simulation::round(bool fusedStart) {
+  // Leaving a checkpointed state: rebuild and sort as a restored run will.
+  const bool canonical = isCheckpointStep();
+  moveBodies(fusedStart ? Half::SecondThenFirst : Half::First);
+  t_ = Scalar(step_ + 1) * dt_;
+  ++step_;
+  refreshNeighbours(canonical, canonical);
+  computeImpacts();
+  checkOverlap(true);
+}
+
+void Simulation::advance(std::uint64_t n) {
+  if (n == 0) return;
+  ensurePartition();
+  bool fused = false; // the bodies wait for the second half kick of the last round
+  std::uint64_t done = 0;
+  while (done < n) {
+    if (part_->nt == 1 || isCheckpointStep()) {
+      round(fused);
+      ++done;
+    } else {
+      done += fusedRounds(n - done, fused);
+    }
+    fused = true;
+  }
+  moveBodies(Half::Second);
+}
+
+// Rounds in one parallel region, until maxRounds are done or a rebuild or a
+// checkpointed state comes; a round that needs a rebuild is finished outside
+// (the rebuild has parallel loops of its own). Returns the rounds completed.
+// Every decision to leave is taken by all threads alike from what each wrote
+// before a barrier.
+std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) {
+  const Partition& P = *part_;
+  const int nt = P.nt;
+  const std::uint64_t step0 = step_;
+  const Scalar t0 = t_;
+  std::uint64_t rounds = 0; // rounds whose motion is done (all threads agree)
+  bool rebuildDue = false;  // the last of them still needs its rebuild and contacts
+  double motionTime = 0, contactTime = 0, watchTime = 0;
+  for (auto& s : scratch_) s->exchanged = 0;
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    ThreadScratch& S = *scratch_[std::size_t(tid)];
+    const bool master = tid == 0;
+    const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
+    std::uint64_t s = step0;
+    Scalar t = t0;
+    bool pending = false; // this region computed the last contacts: remote impacts to apply
+    std::exception_ptr motionError;
+    for (std::uint64_t r = 0; r < maxRounds; ++r) {
+      // Leaving a checkpointed state needs the canonical rebuild: not here.
+      if (r > 0 && checkpointing_ && isOutputStepAt(s)) break;
+      const Half half = (r > 0 || fusedStart) ? Half::SecondThenFirst : Half::First;
+      auto tm = StepClock::now();
+      // Inner bodies: their impacts are complete and nobody else reads them.
+      if (!(pending && S.stopX)) {
+        try {
+          S.exchanged += moveOwn(tid, half, false, s, t);
+        } catch (...) {
+          motionError = std::current_exception();
+        }
+      }
+      S.stopX = (pending && S.stopX) || motionError;
+      const double innerTime = secondsSince(tm);
+      const auto tx = StepClock::now();
+#pragma omp barrier
+      bool stop = false;
+      for (int o = 0; o < nt; ++o) stop = stop || scratch_[std::size_t(o)]->stopX;
+      if (master) contactTime += secondsSince(tx);
+      if (stop) break;
+      tm = StepClock::now();
+      if (pending) applyRemote(tid);
+      try {
+        S.exchanged += moveOwn(tid, half, true, s, t);
+      } catch (...) {
+        motionError = std::current_exception();
+      }
+      const auto tw = StepClock::now();
+      S.movedY = broad_.movedWithin(bodies, lo, hi);
+      S.stopY = bool(motionError);
+      if (master) {
+        watchTime += secondsSince(tw);
+        // The previous round's totals: the others touch their scratch again
+        // only after the next barrier.
+        if (pending) {
+          try {
+            finishImpacts(nt, captureContacts_ && isOutputStepAt(s), s);
+          } catch (...) {
+            motionError = std::current_exception();
+            S.stopY = true;
+          }
+        }
+        motionTime += innerTime + secondsSince(tm);
+      }
+      tm = StepClock::now();
+#pragma omp barrier
+      bool moved = false;
+      stop = false;
+      for (int o = 0; o < nt; ++o) {
+        moved = moved || scratch_[std::size_t(o)]->movedY;
+        stop = stop || scratch_[std::size_t(o)]->stopY;
+      }
+      if (master) motionTime += secondsSince(tm);
+      t = Scalar(s + 1) * dt_;
+      ++s;
+      if (master) rounds = r + 1;
+      pending = false;
+      if (stop) break;
+      if (moved) {
+        if (master) rebuildDue = true;
+        break;
+      }
+      tm = StepClock::now();
+      contactPhase(tid, s, t, captureContacts_ && isOutputStepAt(s));
+      pending = true;
+      S.stopX = bool(S.error) || S.worst > maxOverlapRatio_;
+      if (master) contactTime += secondsSince(tm);
+    }
+    if (pending) {
+      // The last round's contacts: complete the impacts of every body.
+      bool stop = false;
+      const auto tx = StepClock::now();
+#pragma omp barrier
+      for (int o = 0; o < nt; ++o) stop = stop || scratch_[std::size_t(o)]->stopX;
+      if (!stop) applyRemote(tid);
+      if (master) contactTime += secondsSince(tx);
+    }
+    if (motionError) S.error = motionError;
+  }
+  // The threads' motion sums in thread order: the same in every run.
+  for (int k = 0; k < nt; ++k) exchanged_ += scratch_[std::size_t(k)]->exchanged;
+  step_ = step0 + rounds;
+  t_ = rounds ? Scalar(step_) * dt_ : t0;
+  midStep_ = true;
+  timers_.motion += motionTime;
+  timers_.detectSolve += contactTime;
+  timers_.neighbours += watchTime;
+  // A failure anywhere: the first one in thread order (motion or contacts).
+  for (int k = 0; k < nt; ++k)
+    if (scratch_[std::size_t(k)]->error) std::rethrow_exception(scratch_[std::size_t(k)]->error);
+  if (rebuildDue) {
+    refreshNeighbours(true);
+    computeImpacts();
+    checkOverlap(true);
+    return rounds;
+  }
+  if (rounds > 0) {
+    // The last round's totals (the overlap check of the rounds before ran in the region).
+    finishImpacts(nt, captureContacts_ && isOutputStepAt(step_), step_);
+    checkOverlap(false);
+  }
+  return rounds;
+}
+
+} // namespace vedo
