@@ -393,6 +393,14 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
   ++rebuilds_;
 }
 
+void BroadPhase::renumber(const BodyStore& b, const std::vector<Index>& where) {
+  ref_ = b.x;
+  refQ_ = b.q;
+  for (Index& k : small_) k = where[k];
+  for (Index& k : large_) k = where[k];
+  cellBodies_.clear(); // rebuilt with the next build
+}
+
 std::uint32_t BroadPhase::imageIndex(int sx, int sy, int sz) const {
   if (!sx && !sy && !sz) return 0;
   const int k = (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1); // 0..26 with 13 = zero

@@ -167,6 +167,7 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
     }
   }
   partitionWork();
+  if (part_->nt > 1 && groupOuterBodies()) partitionWork();
   timers_.neighbours += secondsSince(t0);
 }
 

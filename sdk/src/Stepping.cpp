@@ -163,6 +163,76 @@ void Simulation::partitionWork() {
   }
 }
 
+// Within each thread's range, the outer bodies go last (in their order), so
+// that the cache lines another thread reads hold outer bodies only: an inner
+// body's lines then never travel between cores. Done after a rebuild, before
+// the bodies move; returns false when the order already is so.
+bool Simulation::groupOuterBodies() {
+  const Partition& P = *part_;
+  const std::size_t n = bodies.size();
+  std::vector<std::uint8_t> isOuter(n, 0);
+  for (const auto& perThread : P.outer)
+    for (const auto& ids : perThread)
+      for (Index k : ids) isOuter[k] = 1;
+  std::vector<Index> perm;
+  perm.reserve(n);
+  for (int t = 0; t < P.nt; ++t) {
+    const Index lo = P.bodyLo[std::size_t(t)], hi = P.bodyLo[std::size_t(t) + 1];
+    for (Index k = lo; k < hi; ++k)
+      if (!isOuter[k]) perm.push_back(k);
+    for (Index k = lo; k < hi; ++k)
+      if (isOuter[k]) perm.push_back(k);
+  }
+  bool identity = true;
+  for (std::size_t k = 0; identity && k < n; ++k) identity = perm[k] == Index(k);
+  if (identity) return false;
+  std::vector<Index> where(n);
+  for (std::size_t k = 0; k < n; ++k) where[perm[k]] = Index(k);
+  bodies.permute(perm);
+  rebuildIdMap();
+  broad_.renumber(bodies, where);
+  const auto byI = [](const PairRef& a, const PairRef& b) { return a.i < b.i; };
+  for (InteractionGroup& G : groups) {
+    for (PairRef& q : G.pairs) {
+      q.i = where[q.i];
+      q.j = where[q.j];
+    }
+    if (G.bonded || std::is_sorted(G.pairs.begin(), G.pairs.end(), byI)) continue;
+    // Searched groups stay ordered by i; each pair's history moves with it.
+    // Within a range the inner bodies keep their order and so do the outer
+    // ones: the new order is, per range, the pairs of inner bodies, then those
+    // of outer bodies (a stable partition, no sort).
+    const std::size_t np = G.pairs.size(), block = std::size_t(G.maxPoints) * G.stateSize;
+    std::vector<std::size_t> order;
+    order.reserve(np);
+    for (int t = 0; t < P.nt; ++t) {
+      const Index hi = P.bodyLo[std::size_t(t) + 1];
+      const std::size_t p0 = order.size();
+      std::size_t p1 = p0;
+      while (p1 < np && G.pairs[p1].i < hi) ++p1;
+      for (int pass = 0; pass < 2; ++pass)
+        for (std::size_t p = p0; p < p1; ++p)
+          if (isOuter[perm[G.pairs[p].i]] == pass) order.push_back(p);
+    }
+    std::vector<PairRef> pairs(np);
+    std::vector<Scalar> state(G.state.size());
+    std::vector<std::uint8_t> live(G.live.size());
+    for (std::size_t p = 0; p < np; ++p) {
+      const std::size_t o = order[p];
+      pairs[p] = G.pairs[o];
+      std::copy(G.state.begin() + std::ptrdiff_t(o * block),
+                G.state.begin() + std::ptrdiff_t((o + 1) * block),
+                state.begin() + std::ptrdiff_t(p * block));
+      for (unsigned m = 0; m < G.maxPoints; ++m)
+        live[p * G.maxPoints + m] = G.live[o * G.maxPoints + m];
+    }
+    G.pairs.swap(pairs);
+    G.state.swap(state);
+    G.live.swap(live);
+  }
+  return true;
+}
+
 void Simulation::ensurePartition() {
   const Partition& P = *part_;
   bool stale = P.bodies != bodies.size() || P.pairCount.size() != groups.size() ||

@@ -57,6 +57,10 @@ public:
     return !std::isfinite(b.radius[k]) || b.radius[k] > largeLimit_;
   }
 
+  // The bodies were renumbered right after a build (old index k is now
+  // where[k]) without moving: the references and body lists follow.
+  void renumber(const BodyStore& b, const std::vector<Index>& where);
+
   // Decides the radius above which bodies are "large"; once per run.
   void classify(const BodyStore& b);
 

@@ -204,6 +204,7 @@ private:
   struct Partition;
   void partitionWork();
   void ensurePartition();
+  bool groupOuterBodies();
   MotionContext contextAt(std::uint64_t step, Scalar t) const;
   bool isOutputStepAt(std::uint64_t s) const { return s % outEvery_ == 0 || s == nSteps_; }
   Scalar moveOwn(int tid, Half half, bool outerBodies, std::uint64_t step, Scalar t);
