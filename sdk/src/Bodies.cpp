@@ -1,16 +1,19 @@
 #include "vedo/Bodies.hpp"
 
-#include <omp.h>
-
 namespace vedo {
 
 namespace {
-// out[k] = a[perm[k]] for the k of this thread's static share (or all of them
-// outside a parallel region).
+// a = a[perm] through `scratch`, which then holds the old values (and is
+// reused for the next array of its type): one array at a time, so that the
+// peak memory grows by one array, not by the whole store. Each thread writes
+// the range of bodies it will own in the step (the same static split).
 template <class T>
-void gather(const std::vector<T>& a, std::vector<T>& out, const Index* perm, std::int64_t lo,
-            std::int64_t hi) {
-  for (std::int64_t k = lo; k < hi; ++k) out[std::size_t(k)] = a[perm[k]];
+void permuteArray(std::vector<T>& a, std::vector<T>& scratch, const std::vector<Index>& perm) {
+  scratch.resize(perm.size());
+  const std::int64_t n = std::int64_t(perm.size());
+#pragma omp parallel for schedule(static) if (n > 8192)
+  for (std::int64_t k = 0; k < n; ++k) scratch[std::size_t(k)] = a[perm[std::size_t(k)]];
+  a.swap(scratch);
 }
 } // namespace
 
@@ -37,57 +40,29 @@ void BodyStore::resize(std::size_t n) {
 
 void BodyStore::permute(const std::vector<Index>& perm) {
   // A shorter perm keeps only the bodies it lists.
-  const std::size_t m = perm.size();
-  // Sized without filling (Eigen's fixed-size types are left uninitialised):
-  // every element is written below.
-  BodyStore out;
-  out.x = std::vector<Vec3>(m);
-  out.v = std::vector<Vec3>(m);
-  out.q = std::vector<Quat>(m);
-  out.w = std::vector<Vec3>(m);
-  out.f = std::vector<Vec3>(m);
-  out.t = std::vector<Vec3>(m);
-  out.mass = std::vector<Scalar>(m);
-  out.invMass = std::vector<Scalar>(m);
-  out.inertia = std::vector<Vec3>(m);
-  out.invInertia = std::vector<Vec3>(m);
-  out.radius = std::vector<Scalar>(m);
-  out.id = std::vector<BodyId>(m);
-  out.model = std::vector<std::uint32_t>(m);
-  out.group = std::vector<std::uint32_t>(m);
-  out.shape = std::vector<std::uint32_t>(m);
-  out.motion = std::vector<std::uint32_t>(m);
-  out.shapeRow = std::vector<Index>(m);
-  out.x0 = std::vector<Vec3>(m);
-  const std::int64_t n = std::int64_t(m);
-  // One parallel pass over all the arrays; each thread writes the range of
-  // bodies it will own in the step (same static split), so their cache
-  // lines start out on its core.
-#pragma omp parallel if (n > 8192)
-  {
-    const std::int64_t nt = omp_get_num_threads(), tid = omp_get_thread_num();
-    const std::int64_t lo = n * tid / nt, hi = n * (tid + 1) / nt;
-    const Index* p = perm.data();
-    gather(x, out.x, p, lo, hi);
-    gather(v, out.v, p, lo, hi);
-    gather(q, out.q, p, lo, hi);
-    gather(w, out.w, p, lo, hi);
-    gather(f, out.f, p, lo, hi);
-    gather(t, out.t, p, lo, hi);
-    gather(mass, out.mass, p, lo, hi);
-    gather(invMass, out.invMass, p, lo, hi);
-    gather(inertia, out.inertia, p, lo, hi);
-    gather(invInertia, out.invInertia, p, lo, hi);
-    gather(radius, out.radius, p, lo, hi);
-    gather(id, out.id, p, lo, hi);
-    gather(model, out.model, p, lo, hi);
-    gather(group, out.group, p, lo, hi);
-    gather(shape, out.shape, p, lo, hi);
-    gather(motion, out.motion, p, lo, hi);
-    gather(shapeRow, out.shapeRow, p, lo, hi);
-    gather(x0, out.x0, p, lo, hi);
-  }
-  *this = std::move(out);
+  std::vector<Vec3> v3;
+  std::vector<Quat> qs;
+  std::vector<Scalar> sc;
+  std::vector<BodyId> ids;
+  std::vector<std::uint32_t> u32;
+  permuteArray(x, v3, perm);
+  permuteArray(v, v3, perm);
+  permuteArray(w, v3, perm);
+  permuteArray(f, v3, perm);
+  permuteArray(t, v3, perm);
+  permuteArray(inertia, v3, perm);
+  permuteArray(invInertia, v3, perm);
+  permuteArray(x0, v3, perm);
+  permuteArray(q, qs, perm);
+  permuteArray(mass, sc, perm);
+  permuteArray(invMass, sc, perm);
+  permuteArray(radius, sc, perm);
+  permuteArray(id, ids, perm);
+  permuteArray(model, u32, perm);
+  permuteArray(group, u32, perm);
+  permuteArray(shape, u32, perm);
+  permuteArray(motion, u32, perm);
+  permuteArray(shapeRow, u32, perm);
 }
 
 Index ShapeTable::addRow(const std::vector<Scalar>& values) {
