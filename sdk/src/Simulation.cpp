@@ -144,6 +144,16 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
     const auto& keys = carried[g].keys;
     const bool carry = G.stateSize > 0 && !keys.empty();
     const std::size_t width = carried[g].width;
+    // The carried rows of first body a are keys[first[a] .. first[a + 1]):
+    // a pair is found among a handful of rows, not by a binary search over all.
+    std::vector<std::uint32_t> first;
+    if (carry) {
+      std::uint64_t maxId = keys.back() >> 32;
+      for (const PairRef& q : G.pairs) maxId = std::max<std::uint64_t>(maxId, bodies.id[q.i]);
+      first.assign(std::size_t(maxId) + 2, 0);
+      for (std::uint64_t key : keys) ++first[std::size_t(key >> 32) + 1];
+      for (std::size_t a = 1; a < first.size(); ++a) first[a] += first[a - 1];
+    }
     const std::int64_t np = std::int64_t(G.pairs.size());
 #pragma omp parallel for schedule(static) if (np > 8192)
     for (std::int64_t p = 0; p < np; ++p) {
@@ -151,11 +161,13 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
       std::uint8_t* lv = G.live.data() + std::size_t(p) * mp;
       const Scalar* src = nullptr;
       if (carry) {
-        const std::uint64_t key =
-            pairKey(bodies.id[G.pairs[std::size_t(p)].i], bodies.id[G.pairs[std::size_t(p)].j]);
-        auto it = std::lower_bound(keys.begin(), keys.end(), key);
-        if (it != keys.end() && *it == key)
-          src = carried[g].rows.data() + std::size_t(it - keys.begin()) * width;
+        const BodyId a = bodies.id[G.pairs[std::size_t(p)].i];
+        const std::uint64_t key = pairKey(a, bodies.id[G.pairs[std::size_t(p)].j]);
+        for (std::size_t e = first[std::size_t(a)]; e < first[std::size_t(a) + 1]; ++e)
+          if (keys[e] == key) {
+            src = carried[g].rows.data() + e * width;
+            break;
+          }
       }
       if (src) {
         std::copy(src, src + block, st);

@@ -25,8 +25,10 @@ fs::path tempDir(const std::string& name) {
 }
 
 // 400 beads poured on a floor with Hertz-Mindlin friction (tangential
-// history), neighbour rebuilds and Morton re-sorts all along.
-void writeScenario(const fs::path& p, bool checkpoint) {
+// history), neighbour rebuilds and Morton re-sorts all along. With `many`,
+// 6 000 beads in a wider box: enough for the multi-threaded stepping (work
+// split between threads, outer bodies grouped at every rebuild).
+void writeScenario(const fs::path& p, bool checkpoint, bool many = false) {
   std::ofstream(p) << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
                    << "system:\n  dt: 2.0e-5\n  end_time: 0.08\n"
                    << "  output: {file: pour.h5, every: 0.02"
@@ -35,8 +37,10 @@ void writeScenario(const fs::path& p, bool checkpoint) {
                    << "models:\n  bead: {shape: sphere, radius: 1.0e-3, density: 2500, group: "
                       "beads}\n"
                    << "  floor: {shape: plane, density: 0, behavior: fixed, group: walls}\n"
-                   << "objects:\n  - random_fill: {models: [{model: bead, count: 400}], box: {lo: "
-                      "[0, 0, 0.001], hi: [0.02, 0.02, 0.03]}, seed: 3, min_gap: 1.0e-4}\n"
+                   << "objects:\n  - random_fill: {models: [{model: bead, count: "
+                   << (many ? "6000" : "400") << "}], box: {lo: [0, 0, 0.001], hi: "
+                   << (many ? "[0.06, 0.06, 0.03]" : "[0.02, 0.02, 0.03]")
+                   << "}, seed: 3, min_gap: 1.0e-4}\n"
                    << "  - {model: floor, position: [0, 0, 0]}\n"
                    << "interactions:\n"
                    << "  - between: [beads, beads]\n    solver: hertz-mindlin\n"
@@ -47,10 +51,11 @@ void writeScenario(const fs::path& p, bool checkpoint) {
                       "friction: 0.5}\n";
 }
 
-int run(const std::string& args, const fs::path& dir, std::string* err = nullptr) {
+int run(const std::string& args, const fs::path& dir, std::string* err = nullptr, int threads = 0) {
   const std::string log = (dir / "stderr.txt").string();
-  const std::string cmd = "cd '" + dir.string() + "' && '" + VEDO_SIM + "' run --quiet " + args +
-                          " >/dev/null 2>'" + log + "'";
+  const std::string env = threads > 0 ? "OMP_NUM_THREADS=" + std::to_string(threads) + " " : "";
+  const std::string cmd = "cd '" + dir.string() + "' && " + env + "'" + VEDO_SIM +
+                          "' run --quiet " + args + " >/dev/null 2>'" + log + "'";
   const int status = std::system(cmd.c_str());
   if (err) {
     std::ifstream in(log);
@@ -66,13 +71,13 @@ template <class T> std::vector<T> lastRows(const h5::File& f, const std::string&
 
 } // namespace
 
-TEST_CASE("restart: a run split by --restart is bit-identical to the uninterrupted run",
-          "[restart]") {
-  const fs::path dir = tempDir("split");
-  writeScenario(dir / "pour.yaml", true);
-  REQUIRE(run("pour.yaml", dir) == 0);
+namespace {
+void checkSplitRun(const std::string& name, bool many, int threads) {
+  const fs::path dir = tempDir(name);
+  writeScenario(dir / "pour.yaml", true, many);
+  REQUIRE(run("pour.yaml", dir, nullptr, threads) == 0);
   // Frames at t = 0, 0.02, ..., 0.08: continue from frame 1 (t = 0.02).
-  REQUIRE(run("--restart pour.h5 --restart-frame 1", dir) == 0);
+  REQUIRE(run("--restart pour.h5 --restart-frame 1", dir, nullptr, threads) == 0);
   REQUIRE(fs::exists(dir / "pour-restart.h5"));
   const h5::File a = h5::File::open((dir / "pour.h5").string());
   const h5::File b = h5::File::open((dir / "pour-restart.h5").string());
@@ -101,6 +106,17 @@ TEST_CASE("restart: a run split by --restart is bit-identical to the uninterrupt
           b.openDataset(base + "rows").readRows<double>(ob, cb));
   }
   fs::remove_all(dir);
+}
+} // namespace
+
+TEST_CASE("restart: a run split by --restart is bit-identical to the uninterrupted run",
+          "[restart]") {
+  checkSplitRun("split", false, 0);
+}
+
+TEST_CASE("restart: bit-identical on 2 threads, 6 000 bodies (multi-threaded stepping)",
+          "[restart]") {
+  checkSplitRun("split-threads", true, 2);
 }
 
 TEST_CASE("restart: refused with a clear message when it cannot be done", "[restart]") {

@@ -1,7 +1,9 @@
 // Threads change only the order of sums: a run with 2 threads repeats itself
 // bit for bit, and agrees with the 1-thread run to round-off. The bound
-// stated here: positions within 1e-12 m (1e-9 of a radius) after 400 steps
-// of a settling bed (settle-like, Hertz-Mindlin, 6 000 spheres).
+// stated here: positions within 1e-12 m (1e-9 of a radius) after 1 500 steps
+// of a settling bed (settle-like, Hertz-Mindlin, 6 000 spheres), advanced in
+// batches of 64 as vedo-sim does, so that the multi-threaded loop leaves and
+// re-enters its parallel region at neighbour rebuilds (checked to happen).
 #include "Harness.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,7 +14,7 @@ using namespace vedo;
 namespace {
 const char* kBed = R"(vedo: 1
 plugins: [spheres, walls, contact-laws]
-system: {dt: 1.0e-5, end_time: 4.0e-3, skin: 2.0e-4, fields: [{type: gravity, g: [0, 0, -9.81]}]}
+system: {dt: 1.0e-5, end_time: 1.5e-2, skin: 2.0e-4, fields: [{type: gravity, g: [0, 0, -9.81]}]}
 models:
   grain: {shape: sphere, radius: 1.0e-3, density: 2500, group: grains}
   wall: {shape: plane, behavior: fixed, group: walls}
@@ -36,7 +38,8 @@ std::vector<Vec3> run(int threads) {
   omp_set_num_threads(threads);
   Assembly a = test::harness().assemble(kBed);
   Simulation& s = *a.simulation;
-  s.advance(400);
+  for (int done = 0; done < 1500; done += 64) s.advance(std::min(64, 1500 - done));
+  CHECK(s.rebuilds() >= 3);
   std::vector<Vec3> x(s.bodies.size());
   for (std::size_t i = 0; i < s.bodies.size(); ++i) x[s.bodies.id[i] - 1] = s.bodies.x[i];
   omp_set_num_threads(omp_get_num_procs());
