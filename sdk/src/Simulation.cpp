@@ -179,7 +179,7 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
     }
   }
   partitionWork();
-  if (part_->nt > 1 && groupOuterBodies()) partitionWork();
+  if (part_->nt > 1 && groupOuterBodies()) partitionWork(true);
   timers_.neighbours += secondsSince(t0);
 }
 

@@ -38,6 +38,8 @@ struct alignas(128) Simulation::ThreadScratch {
   Scalar worst = 0;
   Index worstI = kNoIndex, worstJ = kNoIndex;
   Scalar exchanged = 0; // returned by the motion laws on this thread's bodies
+  // This thread's seconds in each phase of the last fused loop (Stepping.cpp).
+  double timeMotion = 0, timeContact = 0, timeWatch = 0;
   std::exception_ptr error;
   // What this thread tells the others at the next barrier of the fused loop
   // (written just before it, read just after it, so never while written).

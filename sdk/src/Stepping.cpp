@@ -56,14 +56,11 @@ void Simulation::initialize() {
   computeImpacts();
 }
 
-void Simulation::partitionWork() {
+// Which bodies and pairs each thread owns (Partition): bodies by the cost
+// model, pairs by their first body (searched groups are sorted by i).
+void Simulation::splitWork(int nt) {
   Partition& P = *part_;
   const std::size_t n = bodies.size();
-  std::size_t totalPairs = 0;
-  for (const auto& g : groups) totalPairs += g.pairs.size();
-  // Below a few chunks of work, or a few thousand bodies, sharing costs more
-  // than it saves.
-  const int nt = (n > 4096 || totalPairs > 16 * kChunk) ? std::max(1, int(scratch_.size())) : 1;
   P.nt = nt;
   P.bodies = n;
   P.bodyLo.assign(std::size_t(nt) + 1, Index(n));
@@ -126,6 +123,17 @@ void Simulation::partitionWork() {
                                                                    P.bodyLo[std::size_t(t)], byI) -
                                                   G.pairs.begin());
   }
+}
+
+void Simulation::partitionWork(bool keepSplit) {
+  Partition& P = *part_;
+  const std::size_t n = bodies.size();
+  std::size_t totalPairs = 0;
+  for (const auto& g : groups) totalPairs += g.pairs.size();
+  // Below a few chunks of work, or a few thousand bodies, sharing costs more
+  // than it saves.
+  const int nt = (n > 4096 || totalPairs > 16 * kChunk) ? std::max(1, int(scratch_.size())) : 1;
+  if (!(keepSplit && P.nt == nt && P.bodies == n)) splitWork(nt);
   P.inner.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   P.outer.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   if (nt == 1) return; // one thread moves the models' body lists as they are
@@ -191,44 +199,18 @@ bool Simulation::groupOuterBodies() {
   bodies.permute(perm);
   rebuildIdMap();
   broad_.renumber(bodies, where);
-  const auto byI = [](const PairRef& a, const PairRef& b) { return a.i < b.i; };
-  for (InteractionGroup& G : groups) {
-    for (PairRef& q : G.pairs) {
-      q.i = where[q.i];
-      q.j = where[q.j];
+  // Pairs keep their places: each thread's range of pairs is still the pairs
+  // of its range of bodies (now in a different order within it).
+#pragma omp parallel num_threads(P.nt)
+  {
+    const std::size_t t = std::size_t(omp_get_thread_num());
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      PairRef* q = groups[g].pairs.data();
+      for (std::size_t p = P.pairLo[g][t]; p < P.pairLo[g][t + 1]; ++p) {
+        q[p].i = where[q[p].i];
+        q[p].j = where[q[p].j];
+      }
     }
-    if (G.bonded || std::is_sorted(G.pairs.begin(), G.pairs.end(), byI)) continue;
-    // Searched groups stay ordered by i; each pair's history moves with it.
-    // Within a range the inner bodies keep their order and so do the outer
-    // ones: the new order is, per range, the pairs of inner bodies, then those
-    // of outer bodies (a stable partition, no sort).
-    const std::size_t np = G.pairs.size(), block = std::size_t(G.maxPoints) * G.stateSize;
-    std::vector<std::size_t> order;
-    order.reserve(np);
-    for (int t = 0; t < P.nt; ++t) {
-      const Index hi = P.bodyLo[std::size_t(t) + 1];
-      const std::size_t p0 = order.size();
-      std::size_t p1 = p0;
-      while (p1 < np && G.pairs[p1].i < hi) ++p1;
-      for (int pass = 0; pass < 2; ++pass)
-        for (std::size_t p = p0; p < p1; ++p)
-          if (isOuter[perm[G.pairs[p].i]] == pass) order.push_back(p);
-    }
-    std::vector<PairRef> pairs(np);
-    std::vector<Scalar> state(G.state.size());
-    std::vector<std::uint8_t> live(G.live.size());
-    for (std::size_t p = 0; p < np; ++p) {
-      const std::size_t o = order[p];
-      pairs[p] = G.pairs[o];
-      std::copy(G.state.begin() + std::ptrdiff_t(o * block),
-                G.state.begin() + std::ptrdiff_t((o + 1) * block),
-                state.begin() + std::ptrdiff_t(p * block));
-      for (unsigned m = 0; m < G.maxPoints; ++m)
-        live[p * G.maxPoints + m] = G.live[o * G.maxPoints + m];
-    }
-    G.pairs.swap(pairs);
-    G.state.swap(state);
-    G.live.swap(live);
   }
   return true;
 }
@@ -585,7 +567,6 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
   const Scalar t0 = t_;
   std::uint64_t rounds = 0; // rounds whose motion is done (all threads agree)
   bool rebuildDue = false;  // the last of them still needs its rebuild and contacts
-  double motionTime = 0, contactTime = 0, watchTime = 0;
   for (auto& s : scratch_) s->exchanged = 0;
 #pragma omp parallel num_threads(nt)
   {
@@ -597,6 +578,9 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
     Scalar t = t0;
     bool pending = false; // this region computed the last contacts: remote impacts to apply
     std::exception_ptr motionError;
+    // Each thread's own time in each phase; a wait at a barrier counts to the
+    // phase the others are finishing. The timers get the means over threads.
+    double tMotion = 0, tContact = 0, tWatch = 0;
     for (std::uint64_t r = 0; r < maxRounds; ++r) {
       // Leaving a checkpointed state needs the canonical rebuild: not here.
       if (r > 0 && checkpointing_ && isOutputStepAt(s)) break;
@@ -611,12 +595,12 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
         }
       }
       S.stopX = (pending && S.stopX) || motionError;
-      const double innerTime = secondsSince(tm);
+      tMotion += secondsSince(tm);
       const auto tx = StepClock::now();
 #pragma omp barrier
       bool stop = false;
       for (int o = 0; o < nt; ++o) stop = stop || scratch_[std::size_t(o)]->stopX;
-      if (master) contactTime += secondsSince(tx);
+      tContact += secondsSince(tx);
       if (stop) break;
       tm = StepClock::now();
       if (pending) applyRemote(tid);
@@ -626,23 +610,24 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
         motionError = std::current_exception();
       }
       const auto tw = StepClock::now();
+      tMotion += std::chrono::duration<double>(tw - tm).count();
       S.movedY = broad_.movedWithin(bodies, lo, hi);
       S.stopY = bool(motionError);
-      if (master) {
-        watchTime += secondsSince(tw);
+      tm = StepClock::now();
+      tWatch += std::chrono::duration<double>(tm - tw).count();
+      if (master && pending) {
         // The previous round's totals: the others touch their scratch again
         // only after the next barrier.
-        if (pending) {
-          try {
-            finishImpacts(nt, captureContacts_ && isOutputStepAt(s), s);
-          } catch (...) {
-            motionError = std::current_exception();
-            S.stopY = true;
-          }
+        try {
+          finishImpacts(nt, captureContacts_ && isOutputStepAt(s), s);
+        } catch (...) {
+          motionError = std::current_exception();
+          S.stopY = true;
         }
-        motionTime += innerTime + secondsSince(tm);
+        const auto tf = StepClock::now();
+        tContact += std::chrono::duration<double>(tf - tm).count();
+        tm = tf;
       }
-      tm = StepClock::now();
 #pragma omp barrier
       bool moved = false;
       stop = false;
@@ -650,7 +635,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
         moved = moved || scratch_[std::size_t(o)]->movedY;
         stop = stop || scratch_[std::size_t(o)]->stopY;
       }
-      if (master) motionTime += secondsSince(tm);
+      tMotion += secondsSince(tm);
       t = Scalar(s + 1) * dt_;
       ++s;
       if (master) rounds = r + 1;
@@ -664,7 +649,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
       contactPhase(tid, s, t, captureContacts_ && isOutputStepAt(s));
       pending = true;
       S.stopX = bool(S.error) || S.worst > maxOverlapRatio_;
-      if (master) contactTime += secondsSince(tm);
+      tContact += secondsSince(tm);
     }
     if (pending) {
       // The last round's contacts: complete the impacts of every body.
@@ -673,18 +658,23 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
 #pragma omp barrier
       for (int o = 0; o < nt; ++o) stop = stop || scratch_[std::size_t(o)]->stopX;
       if (!stop) applyRemote(tid);
-      if (master) contactTime += secondsSince(tx);
+      tContact += secondsSince(tx);
     }
     if (motionError) S.error = motionError;
+    S.timeMotion = tMotion;
+    S.timeContact = tContact;
+    S.timeWatch = tWatch;
   }
   // The threads' motion sums in thread order: the same in every run.
   for (int k = 0; k < nt; ++k) exchanged_ += scratch_[std::size_t(k)]->exchanged;
   step_ = step0 + rounds;
   t_ = rounds ? Scalar(step_) * dt_ : t0;
   midStep_ = true;
-  timers_.motion += motionTime;
-  timers_.detectSolve += contactTime;
-  timers_.neighbours += watchTime;
+  for (int k = 0; k < nt; ++k) {
+    timers_.motion += scratch_[std::size_t(k)]->timeMotion / nt;
+    timers_.detectSolve += scratch_[std::size_t(k)]->timeContact / nt;
+    timers_.neighbours += scratch_[std::size_t(k)]->timeWatch / nt;
+  }
   // A failure anywhere: the first one in thread order (motion or contacts).
   for (int k = 0; k < nt; ++k)
     if (scratch_[std::size_t(k)]->error) std::rethrow_exception(scratch_[std::size_t(k)]->error);

@@ -202,7 +202,10 @@ private:
   // Stepping.cpp: the split of a step's work between threads and the fused
   // loop that runs rounds in one parallel region until a rebuild is due.
   struct Partition;
-  void partitionWork();
+  // After a rebuild; keepSplit: the same bodies and pairs per thread as
+  // before (only renumbered within each thread's range).
+  void partitionWork(bool keepSplit = false);
+  void splitWork(int nt);
   void ensurePartition();
   bool groupOuterBodies();
   MotionContext contextAt(std::uint64_t step, Scalar t) const;
