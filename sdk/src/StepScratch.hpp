@@ -47,7 +47,8 @@ struct alignas(128) Simulation::ThreadScratch {
 };
 
 // Thread t owns the bodies [bodyLo[t], bodyLo[t+1]) and, in each searched
-// group, the pairs whose first body it owns (pair lists are sorted by i);
+// group, the pairs whose first body it owns (contiguous in the list: sorted by
+// i when built, then only renumbered within each range by groupOuterBodies);
 // bonded groups are split evenly by bond. Its "outer" bodies are those another
 // thread reads or pushes during the contact phase; the others are "inner".
 struct Simulation::Partition {

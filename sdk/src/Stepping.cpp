@@ -2,18 +2,20 @@
 // steps between two neighbour rebuilds inside one parallel region.
 //
 // Thread t owns a contiguous range of bodies (a region of space: bodies are in
-// Morton order) and the pairs whose first body it owns (pair lists are sorted
-// by i). The same thread moves its bodies and computes their contacts, so a
-// body's data stays in one core's cache from phase to phase. It writes impacts
-// on its own bodies directly and queues the few on others' bodies for their
-// owners, who add them in thread order after a barrier: no locks, no atomics,
-// and every sum is the same from run to run for a given thread count.
+// Morton order) and the pairs whose first body it owns (a rebuild leaves each
+// thread's pairs contiguous in every list). The same thread moves its bodies and computes their
+// contacts, so a body's data stays in one core's cache from phase to phase. It writes impacts on
+// its own bodies directly and queues the few on others' bodies for their owners, who add them in
+// thread order after a barrier: no locks, no atomics, and every sum is the same from run to run for
+// a given thread count.
 //
 // In the fused loop (advance), a thread moves its inner bodies (those no other
 // thread reads or pushes during contacts) as soon as its own contacts are done,
 // while the others finish theirs; only its outer bodies wait for the barrier.
 // Two barriers per step and no fork: at 10 000 bodies a step is 0.1 ms, and
-// forking a team costs several microseconds on a virtual machine.
+// forking a team costs several microseconds on a virtual machine. Moving a
+// cache line between this VM's two CPUs costs 50-230 ns (bench/latency), so
+// what one thread writes the other should read as little as possible.
 #include "StepScratch.hpp"
 
 #include "vedo/Error.hpp"
