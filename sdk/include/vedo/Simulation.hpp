@@ -99,7 +99,10 @@ public:
   void step();
   // n rounds at once: the second half kick of each round is fused with the
   // first half of the next (one pass over memory instead of two, identical
-  // results). The state is complete at the end.
+  // results). The state is complete at the end. When it throws a
+  // SimulationFault with several threads, some bodies may already have taken
+  // the first half of the next step: the state is for the message, not for
+  // continuing or writing.
   void advance(std::uint64_t n);
   // Called once after assembly: neighbour lists and impacts at t0.
   void initialize();
