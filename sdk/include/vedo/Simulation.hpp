@@ -121,7 +121,7 @@ public:
   std::uint64_t totalSteps() const { return nSteps_; }
   std::uint64_t outputInterval() const { return outEvery_; }
   // The current step is one the mediator writes: every outputInterval() steps and the last.
-  bool isOutputStep() const { return step_ % outEvery_ == 0 || step_ == nSteps_; }
+  bool isOutputStep() const { return isOutputStepAt(step_); }
   const Vec3& fieldAcceleration() const { return field_; }
 
   Energies energies() const;
