@@ -59,6 +59,7 @@ struct Simulation::Partition {
   std::vector<std::size_t> pairCount;           // [group], to notice a stale split
   // [thread][motion kind]: the thread's inner and outer bodies of that kind.
   std::vector<std::vector<std::vector<Index>>> inner, outer;
+  std::vector<std::uint8_t> isOuter; // [body]: 1 for an outer body (nt > 1)
 };
 
 } // namespace vedo

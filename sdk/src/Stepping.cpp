@@ -138,6 +138,7 @@ void Simulation::partitionWork(bool keepSplit) {
   if (!(keepSplit && P.nt == nt && P.bodies == n)) splitWork(nt);
   P.inner.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   P.outer.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
+  P.isOuter.clear();
   if (nt == 1) return; // one thread moves the models' body lists as they are
 
   // The bodies each thread touches but does not own.
@@ -157,7 +158,8 @@ void Simulation::partitionWork(bool keepSplit) {
       }
     }
   }
-  std::vector<std::uint8_t> isOuter(n, 0);
+  std::vector<std::uint8_t>& isOuter = P.isOuter;
+  isOuter.assign(n, 0);
   for (const auto& v : touched)
     for (Index k : v) isOuter[k] = 1;
 #pragma omp parallel num_threads(nt)
@@ -180,10 +182,7 @@ void Simulation::partitionWork(bool keepSplit) {
 bool Simulation::groupOuterBodies() {
   const Partition& P = *part_;
   const std::size_t n = bodies.size();
-  std::vector<std::uint8_t> isOuter(n, 0);
-  for (const auto& perThread : P.outer)
-    for (const auto& ids : perThread)
-      for (Index k : ids) isOuter[k] = 1;
+  const std::vector<std::uint8_t>& isOuter = P.isOuter;
   std::vector<Index> perm;
   perm.reserve(n);
   for (int t = 0; t < P.nt; ++t) {
