@@ -191,13 +191,17 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
   // of bodies and joined in thread order: the same lists as a serial search,
   // for any thread count.
   const int nt = small_.size() > 4096 ? omp_get_max_threads() : 1;
-  std::vector<std::vector<std::vector<PairRef>>> local(
-      std::size_t(nt), std::vector<std::vector<PairRef>>(groups.size()));
+  const std::size_t ng = groups.size();
+  // One padded list per (thread, group), kept across builds: a list's header
+  // is written at every push and must not share a cache line with another
+  // thread's (that cost more than the search itself on two CPUs).
+  found_.resize(std::max(found_.size(), std::size_t(nt) * ng));
   auto join = [&]() {
-    for (auto& perThread : local)
-      for (std::size_t g = 0; g < groups.size(); ++g) {
-        groups[g].pairs.insert(groups[g].pairs.end(), perThread[g].begin(), perThread[g].end());
-        perThread[g].clear();
+    for (std::size_t t = 0; t < std::size_t(nt); ++t)
+      for (std::size_t g = 0; g < ng; ++g) {
+        std::vector<PairRef>& l = found_[t * ng + g].pairs;
+        groups[g].pairs.insert(groups[g].pairs.end(), l.begin(), l.end());
+        l.clear();
       }
   };
   auto emit = [&](Index i, Index j, std::uint32_t image) {
@@ -205,7 +209,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     if (code < 0) return;
     const InteractionGroup& g = groups[std::size_t(code >> 1)];
     std::vector<PairRef>& out =
-        local[std::size_t(nt > 1 ? omp_get_thread_num() : 0)][std::size_t(code >> 1)];
+        found_[std::size_t(nt > 1 ? omp_get_thread_num() : 0) * ng + std::size_t(code >> 1)].pairs;
     if (g.bonded) return;
     if (b.invMass[i] == 0 && b.invMass[j] == 0) return; // neither can respond
     if (code & 1) {

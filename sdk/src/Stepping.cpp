@@ -141,13 +141,15 @@ void Simulation::partitionWork(bool keepSplit) {
   P.isOuter.clear();
   if (nt == 1) return; // one thread moves the models' body lists as they are
 
-  // The bodies each thread touches but does not own.
+  // The bodies each thread touches but does not own. Lists are filled through
+  // headers on the filling thread's stack and moved in at the end: a header
+  // written at every push must not share a cache line with another thread's.
   std::vector<std::vector<Index>> touched(static_cast<std::size_t>(nt));
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
     const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
-    std::vector<Index>& out = touched[std::size_t(tid)];
+    std::vector<Index> out;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const InteractionGroup& G = groups[g];
       for (std::size_t p = P.pairLo[g][std::size_t(tid)]; p < P.pairLo[g][std::size_t(tid) + 1];
@@ -157,6 +159,7 @@ void Simulation::partitionWork(bool keepSplit) {
         if (q.j < lo || q.j >= hi) out.push_back(q.j);
       }
     }
+    touched[std::size_t(tid)] = std::move(out);
   }
   std::vector<std::uint8_t>& isOuter = P.isOuter;
   isOuter.assign(n, 0);
@@ -168,9 +171,11 @@ void Simulation::partitionWork(bool keepSplit) {
     const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
     for (std::size_t m = 0; m < motions.size(); ++m) {
       const std::vector<Index>& all = motions[m].bodies; // in index order (rebuildIdMap)
+      std::vector<Index> in, out;
       auto it = std::lower_bound(all.begin(), all.end(), lo);
-      for (; it != all.end() && *it < hi; ++it)
-        (isOuter[*it] ? P.outer : P.inner)[std::size_t(tid)][m].push_back(*it);
+      for (; it != all.end() && *it < hi; ++it) (isOuter[*it] ? out : in).push_back(*it);
+      P.inner[std::size_t(tid)][m] = std::move(in);
+      P.outer[std::size_t(tid)][m] = std::move(out);
     }
   }
 }

@@ -77,6 +77,10 @@ private:
   std::vector<Index> small_, large_;
   std::vector<std::size_t> cellStart_, cellOf_;
   std::vector<Index> cellBodies_;
+  struct alignas(128) FoundPairs { // one thread's pairs of one group in a build
+    std::vector<PairRef> pairs;
+  };
+  std::vector<FoundPairs> found_; // [thread * groups + group]
 };
 
 } // namespace vedo
