@@ -7,7 +7,7 @@
 # binding force F_b = 0.01 N (3.9 mortar weights, 0.43 aggregate weights)
 # between aggregate and mortar and between mortar and mortar (the paste is the
 # cohesive phase), none between aggregates and none with the walls; capture
-# distance 1.5 mm. The concrete is dropped at random into the container,
+# distance 0.75 mm. The concrete is dropped at random into the container,
 # settles 0.4 s behind the closed gate, then the gate (a prescribed plate)
 # slides out of the way.
 # 62 aggregates + 2000 mortar spheres dropped into a vertical part 50 mm deep; a slice 53 mm wide, periodic in y: one 12 mm bar and one 41 mm gap, as in the 3-bar L-box.
@@ -41,18 +41,18 @@ objects:
 interactions:
   - between: [aggregate, aggregate]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0, capture_distance: 0.00075}
   - between: [aggregate, mortar]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.01, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.01, capture_distance: 0.00075}
   - between: [mortar, mortar]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.01, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.01, capture_distance: 0.00075}
   - between: [aggregate, walls]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.00075}
   - between: [mortar, walls]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.00075}
 measurements:
   lbox: {type: lbox, groups: 'aggregate,mortar', gate_x: 0, back_x: -0.05, end_x: 0.6, width: 0.053, passed_x: 0.03, gate_open_time: 0.4}

@@ -7,7 +7,7 @@
 # binding force F_b = 0.001 N (0.39 mortar weights, 0.043 aggregate weights)
 # between aggregate and mortar and between mortar and mortar (the paste is the
 # cohesive phase), none between aggregates and none with the walls; capture
-# distance 1.5 mm. The concrete is dropped at random into the container,
+# distance 0.75 mm. The concrete is dropped at random into the container,
 # settles 0.4 s behind the closed gate, then the gate (a prescribed plate)
 # slides out of the way.
 # 250 aggregates + 7000 mortar spheres dropped into the lower 40 cm of the funnel (EFNARC: top 515 mm, outlet 65 x 75 mm, depth 75 mm, 425 + 150 mm high).
@@ -45,18 +45,18 @@ objects:
 interactions:
   - between: [aggregate, aggregate]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0, capture_distance: 0.00075}
   - between: [aggregate, mortar]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.001, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.001, capture_distance: 0.00075}
   - between: [mortar, mortar]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.001, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.5, binding_force: 0.001, capture_distance: 0.00075}
   - between: [aggregate, walls]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.00075}
   - between: [mortar, walls]
     solver: binding-spring-dashpot-friction
-    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.0015}
+    params: {kn: 1000, restitution: 0.3, friction: 0.3, binding_force: 0, capture_distance: 0.00075}
 measurements:
   discharge: {type: vfunnel-discharge, groups: 'aggregate,mortar', outlet_height: 0, gate_open_time: 0.4, fraction: 0.95}

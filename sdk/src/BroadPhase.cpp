@@ -24,6 +24,10 @@ void BroadPhase::configure(const Setup& s) {
         const Vec3 L = s_.hi - s_.lo;
         images_.push_back(Vec3(x * L.x(), y * L.y(), z * L.z()));
       }
+  flippedImage_.assign(images_.size(), 0);
+  for (std::uint32_t k = 1; k < images_.size(); ++k)
+    for (std::uint32_t m = 1; m < images_.size(); ++m)
+      if ((images_[m] + images_[k]).squaredNorm() == 0) flippedImage_[k] = m;
 }
 
 void BroadPhase::setLookup(std::vector<int> lookup, std::size_t nShapes, std::size_t nGroups) {
@@ -204,6 +208,28 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         l.clear();
       }
   };
+  // The same, ordered by first body (a pair found from its second body comes
+  // out reversed, see emit): a counting sort that costs about the copy.
+  auto joinByFirst = [&]() {
+    for (std::size_t g = 0; g < ng; ++g) {
+      std::vector<PairRef>& out = groups[g].pairs;
+      const std::size_t base = out.size();
+      firstCount_.assign(n + 1, 0);
+      std::size_t total = 0;
+      for (std::size_t t = 0; t < std::size_t(nt); ++t) {
+        total += found_[t * ng + g].pairs.size();
+        for (const PairRef& q : found_[t * ng + g].pairs) ++firstCount_[q.i + 1];
+      }
+      for (std::size_t k = 0; k < n; ++k) firstCount_[k + 1] += firstCount_[k];
+      out.resize(base + total);
+      // Pairs of one first body keep the order of a serial search.
+      for (std::size_t t = 0; t < std::size_t(nt); ++t) {
+        std::vector<PairRef>& l = found_[t * ng + g].pairs;
+        for (const PairRef& q : l) out[base + firstCount_[q.i]++] = q;
+        l.clear();
+      }
+    }
+  };
   auto emit = [&](Index i, Index j, std::uint32_t image) {
     const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
     if (code < 0) return;
@@ -212,18 +238,15 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         found_[std::size_t(nt > 1 ? omp_get_thread_num() : 0) * ng + std::size_t(code >> 1)].pairs;
     if (g.bonded) return;
     if (b.invMass[i] == 0 && b.invMass[j] == 0) return; // neither can respond
-    if (code & 1) {
-      // j is the group's first shape: swap; the image shift flips sign.
-      std::uint32_t flipped = image;
-      if (image != 0) {
-        const Vec3 s = -images_[image];
-        for (std::uint32_t m = 1; m < images_.size(); ++m)
-          if ((images_[m] - s).squaredNorm() == 0) flipped = m;
-      }
-      out.push_back({j, i, flipped});
-    } else {
-      out.push_back({i, j, image});
-    }
+    // j goes first when it has the group's first shape or, between bodies of
+    // one shape, the lower id: a pair's orientation is then a function of the
+    // two ids alone, so its history (kept in i's frame, keyed by the ids in
+    // order) is found again after any re-sort.
+    const bool swap = (code & 1) || (g.shapeA == g.shapeB && b.id[j] < b.id[i]);
+    // Selected, not branched on: between bodies of one shape it is a coin flip.
+    const Index first = swap ? j : i, second = swap ? i : j;
+    out.push_back(
+        {first, second, swap && image ? flippedImage_[image] : image}); // the shift flips sign
   };
   auto gapOf = [&](Index i, Index j) {
     const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
@@ -353,7 +376,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     }
   }
 
-  join();
+  joinByFirst();
 
   // Large bodies against small ones by surface distance, and among themselves.
   // One pass over the small bodies for all the large ones: the pairs come out
@@ -392,17 +415,28 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     }
   join();
 
-  ref_ = b.x;
-  refQ_ = b.q;
+  keepReference(b);
   ++rebuilds_;
 }
 
 void BroadPhase::renumber(const BodyStore& b, const std::vector<Index>& where) {
-  ref_ = b.x;
-  refQ_ = b.q;
-  for (Index& k : small_) k = where[k];
+  keepReference(b);
+  const std::int64_t ns = std::int64_t(small_.size());
+#pragma omp parallel for schedule(static) if (ns > 8192)
+  for (std::int64_t s = 0; s < ns; ++s) small_[std::size_t(s)] = where[small_[std::size_t(s)]];
   for (Index& k : large_) k = where[k];
   cellBodies_.clear(); // rebuilt with the next build
+}
+
+void BroadPhase::keepReference(const BodyStore& b) {
+  const std::size_t n = b.size();
+  ref_.resize(n);
+  refQ_.resize(n);
+#pragma omp parallel for schedule(static) if (n > 8192)
+  for (std::size_t k = 0; k < n; ++k) {
+    ref_[k] = b.x[k];
+    refQ_[k] = b.q[k];
+  }
 }
 
 std::uint32_t BroadPhase::imageIndex(int sx, int sy, int sz) const {

@@ -18,6 +18,19 @@ namespace {
 std::uint64_t pairKey(BodyId a, BodyId b) {
   return (std::uint64_t(a) << 32) ^ std::uint64_t(b);
 }
+
+// Pairs by first body, keeping the order of those with the same one (a
+// counting sort: linear, where a comparison sort is not).
+void sortByFirst(std::vector<PairRef>& pairs) {
+  Index n = 0;
+  for (const PairRef& q : pairs) n = std::max(n, q.i + 1);
+  std::vector<std::size_t> start(std::size_t(n) + 1, 0);
+  for (const PairRef& q : pairs) ++start[std::size_t(q.i) + 1];
+  for (std::size_t k = 0; k < std::size_t(n); ++k) start[k + 1] += start[k];
+  std::vector<PairRef> sorted(pairs.size());
+  for (const PairRef& q : pairs) sorted[start[q.i]++] = q;
+  pairs.swap(sorted);
+}
 } // namespace
 
 void Simulation::configure(Scalar dt, std::uint64_t nSteps, std::uint64_t outEvery,
@@ -45,43 +58,99 @@ Index Simulation::indexOf(BodyId id) const {
 }
 
 void Simulation::rebuildIdMap() {
+  const std::size_t n = bodies.size(), nm = motions.size();
+  const bool parallel = n > 8192;
   BodyId maxId = 0;
-  for (BodyId id : bodies.id) maxId = std::max(maxId, id);
-  idToIndex_.assign(std::size_t(maxId) + 1, kNoIndex);
-  for (std::size_t k = 0; k < bodies.size(); ++k) idToIndex_[bodies.id[k]] = Index(k);
-  for (auto& m : motions) m.bodies.clear();
-  for (std::size_t k = 0; k < bodies.size(); ++k)
-    motions[bodies.motion[k]].bodies.push_back(Index(k));
+#pragma omp parallel for schedule(static) reduction(max : maxId) if (parallel)
+  for (std::size_t k = 0; k < n; ++k) maxId = std::max(maxId, bodies.id[k]);
+  idToIndex_.resize(std::size_t(maxId) + 1);
+  // Each motion kind's bodies in index order: counted per thread over static
+  // ranges, then written at each range's offset.
+  const int nt = parallel ? omp_get_max_threads() : 1;
+  std::vector<std::size_t> count(std::size_t(nt) * nm + nm, 0); // [thread][kind], then totals
+#pragma omp parallel num_threads(nt) if (parallel)
+  {
+    const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
+    const std::size_t lo = n * t / T, hi = n * (t + 1) / T;
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < idToIndex_.size(); ++k) idToIndex_[k] = kNoIndex;
+    for (std::size_t k = lo; k < hi; ++k) {
+      idToIndex_[bodies.id[k]] = Index(k); // after the barrier of the fill
+      ++count[t * nm + bodies.motion[k]];
+    }
+#pragma omp barrier
+#pragma omp single
+    for (std::size_t m = 0; m < nm; ++m) {
+      std::size_t at = 0;
+      for (std::size_t u = 0; u < T; ++u) {
+        const std::size_t c = count[u * nm + m];
+        count[u * nm + m] = at;
+        at += c;
+      }
+      count[std::size_t(nt) * nm + m] = at;
+      motions[m].bodies.resize(at);
+    }
+    std::vector<std::size_t> at(count.begin() + std::ptrdiff_t(t * nm),
+                                count.begin() + std::ptrdiff_t((t + 1) * nm));
+    for (std::size_t k = lo; k < hi; ++k)
+      motions[bodies.motion[k]].bodies[at[bodies.motion[k]]++] = Index(k);
+  }
 }
 
+// The live pairs' history, grouped by the first body's id (in pair order
+// within one first body): a rebuild finds a pair's row among the few of its
+// first body. Keys are unique, and the table depends only on the pair list.
 GroupHistory Simulation::collectHistory(std::size_t g) const {
   const InteractionGroup& G = groups[g];
   GroupHistory h;
-  const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
+  const std::size_t block = std::size_t(G.maxPoints) * G.stateSize, mp = G.maxPoints;
   h.width = G.historyWidth();
-  std::vector<std::pair<std::uint64_t, std::size_t>> live; // key, pair
-  for (std::size_t p = 0; p < G.pairs.size(); ++p) {
-    bool any = false;
-    for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
-    if (any) live.push_back({pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]), p});
+  const std::size_t np = G.pairs.size();
+  const auto isLive = [&](std::size_t p) {
+    for (std::size_t m = 0; m < mp; ++m)
+      if (G.live[p * mp + m]) return true;
+    return false;
+  };
+  const bool parallel = np > 8192;
+  const int nt = parallel ? omp_get_max_threads() : 1;
+  std::vector<std::size_t> liveBefore(std::size_t(nt) + 1, 0);
+  std::vector<std::size_t> live; // the live pairs, in pair order
+  BodyId maxId = 0;
+#pragma omp parallel num_threads(nt) if (parallel)
+  {
+    const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
+    const std::size_t lo = np * t / T, hi = np * (t + 1) / T;
+    std::size_t c = 0;
+    for (std::size_t p = lo; p < hi; ++p) c += isLive(p);
+    liveBefore[t + 1] = c;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t u = 0; u < T; ++u) liveBefore[u + 1] += liveBefore[u];
+      live.resize(liveBefore[T]);
+      for (BodyId id : bodies.id) maxId = std::max(maxId, id);
+    }
+    std::size_t w = liveBefore[t];
+    for (std::size_t p = lo; p < hi; ++p)
+      if (isLive(p)) live[w++] = p;
   }
-  // Keys are unique (one per pair of ids): the same order on any number of threads.
-  const bool parallel = live.size() > 4096;
-  if (parallel)
-    __gnu_parallel::sort(live.begin(), live.end());
-  else
-    std::sort(live.begin(), live.end());
+  // A counting sort by the first body's id.
+  std::vector<std::size_t> start(std::size_t(maxId) + 2, 0);
+  for (std::size_t p : live) ++start[std::size_t(bodies.id[G.pairs[p].i]) + 1];
+  for (std::size_t a = 1; a < start.size(); ++a) start[a] += start[a - 1];
+  std::vector<std::size_t> order(live.size());
+  for (std::size_t p : live) order[start[std::size_t(bodies.id[G.pairs[p].i])]++] = p;
   const std::int64_t nl = std::int64_t(live.size());
   h.keys.resize(live.size());
   h.rows.resize(live.size() * h.width);
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::int64_t e = 0; e < nl; ++e) {
-    const auto [key, p] = live[std::size_t(e)];
-    h.keys[std::size_t(e)] = key;
+    const std::size_t p = order[std::size_t(e)];
+    h.keys[std::size_t(e)] = pairKey(bodies.id[G.pairs[p].i], bodies.id[G.pairs[p].j]);
     Scalar* row = h.rows.data() + std::size_t(e) * h.width;
     std::copy(G.state.begin() + std::ptrdiff_t(p * block),
               G.state.begin() + std::ptrdiff_t((p + 1) * block), row);
-    for (unsigned m = 0; m < G.maxPoints; ++m) row[block + m] = G.live[p * G.maxPoints + m];
+    for (std::size_t m = 0; m < mp; ++m) row[block + m] = G.live[p * mp + m];
   }
   return h;
 }
@@ -92,8 +161,8 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
   checkHealth();
   // Carry contact history across the rebuild, keyed by the pair of body ids
   // (indices change when bodies are re-sorted): the live contacts are saved
-  // as a table sorted by key that the new pairs look up by binary search.
-  // After a restore the table comes from the checkpoint.
+  // as a table grouped by the first body's id, where the new pairs look them
+  // up. After a restore the table comes from the checkpoint.
   std::vector<GroupHistory> carried(groups.size());
   if (!pendingHistory_.empty()) {
     carried = std::move(pendingHistory_);
@@ -133,8 +202,7 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
     }
     // Pairs ordered by i keep each thread's batches on its own bodies.
     const auto byI = [](const PairRef& a, const PairRef& b) { return a.i < b.i; };
-    if (!std::is_sorted(G.pairs.begin(), G.pairs.end(), byI))
-      std::stable_sort(G.pairs.begin(), G.pairs.end(), byI);
+    if (!std::is_sorted(G.pairs.begin(), G.pairs.end(), byI)) sortByFirst(G.pairs);
     const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
     const unsigned mp = G.maxPoints;
     // Sized, not filled: the loop below writes every element (the carried
@@ -148,8 +216,10 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
     // a pair is found among a handful of rows, not by a binary search over all.
     std::vector<std::uint32_t> first;
     if (carry) {
-      std::uint64_t maxId = keys.back() >> 32;
-      for (const PairRef& q : G.pairs) maxId = std::max<std::uint64_t>(maxId, bodies.id[q.i]);
+      // Every body's id is below the id map's size; a carried key may name a
+      // body that is gone.
+      std::uint64_t maxId = idToIndex_.size();
+      for (std::uint64_t key : keys) maxId = std::max<std::uint64_t>(maxId, key >> 32);
       first.assign(std::size_t(maxId) + 2, 0);
       for (std::uint64_t key : keys) ++first[std::size_t(key >> 32) + 1];
       for (std::size_t a = 1; a < first.size(); ++a) first[a] += first[a - 1];

@@ -44,6 +44,7 @@ struct alignas(128) Simulation::ThreadScratch {
   // What this thread tells the others at the next barrier of the fused loop
   // (written just before it, read just after it, so never while written).
   bool stopX = false, stopY = false, movedY = false;
+  bool movedInner = false; // one of this thread's inner bodies moved far: a rebuild is due
 };
 
 // Thread t owns the bodies [bodyLo[t], bodyLo[t+1]) and, in each searched
@@ -60,6 +61,9 @@ struct Simulation::Partition {
   // [thread][motion kind]: the thread's inner and outer bodies of that kind.
   std::vector<std::vector<std::vector<Index>>> inner, outer;
   std::vector<std::uint8_t> isOuter; // [body]: 1 for an outer body (nt > 1)
+  // [thread]: the bodies [bodyLo[t], innerEnd[t]) are all inner (after grouping,
+  // all the inner ones): the fused loop checks their displacement early.
+  std::vector<Index> innerEnd;
 };
 
 } // namespace vedo

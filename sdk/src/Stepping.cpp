@@ -139,36 +139,19 @@ void Simulation::partitionWork(bool keepSplit) {
   P.inner.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   P.outer.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   P.isOuter.clear();
+  P.innerEnd.assign(P.bodyLo.begin(), P.bodyLo.end() - 1);
   if (nt == 1) return; // one thread moves the models' body lists as they are
-
-  // The bodies each thread touches but does not own. Lists are filled through
-  // headers on the filling thread's stack and moved in at the end: a header
-  // written at every push must not share a cache line with another thread's.
-  std::vector<std::vector<Index>> touched(static_cast<std::size_t>(nt));
+  // (A split that also evened out the outer motion and the reads of other
+  // threads' bodies, by a second pass with those counts, measured no faster.)
+  markOuterBodies();
+  const std::vector<std::uint8_t>& isOuter = P.isOuter;
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
     const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
-    std::vector<Index> out;
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      const InteractionGroup& G = groups[g];
-      for (std::size_t p = P.pairLo[g][std::size_t(tid)]; p < P.pairLo[g][std::size_t(tid) + 1];
-           ++p) {
-        const PairRef& q = G.pairs[p];
-        if (q.i < lo || q.i >= hi) out.push_back(q.i);
-        if (q.j < lo || q.j >= hi) out.push_back(q.j);
-      }
-    }
-    touched[std::size_t(tid)] = std::move(out);
-  }
-  std::vector<std::uint8_t>& isOuter = P.isOuter;
-  isOuter.assign(n, 0);
-  for (const auto& v : touched)
-    for (Index k : v) isOuter[k] = 1;
-#pragma omp parallel num_threads(nt)
-  {
-    const int tid = omp_get_thread_num();
-    const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
+    Index k = lo;
+    while (k < hi && !isOuter[k]) ++k;
+    P.innerEnd[std::size_t(tid)] = k;
     for (std::size_t m = 0; m < motions.size(); ++m) {
       const std::vector<Index>& all = motions[m].bodies; // in index order (rebuildIdMap)
       std::vector<Index> in, out;
@@ -180,6 +163,42 @@ void Simulation::partitionWork(bool keepSplit) {
   }
 }
 
+// Partition::isOuter for the current split: 1 for the bodies a thread other
+// than the owner touches.
+void Simulation::markOuterBodies() {
+  Partition& P = *part_;
+  const int nt = P.nt;
+  // Lists are filled through headers on the filling thread's stack and moved
+  // in at the end: a header written at every push must not share a cache
+  // line with another thread's.
+  std::vector<std::vector<Index>> touched(static_cast<std::size_t>(nt));
+  std::vector<std::uint8_t>& isOuter = P.isOuter;
+  isOuter.resize(bodies.size());
+#pragma omp parallel num_threads(nt)
+  {
+    const std::size_t t = std::size_t(omp_get_thread_num());
+    const Index lo = P.bodyLo[t], hi = P.bodyLo[t + 1];
+    std::fill(isOuter.begin() + lo, isOuter.begin() + hi, 0);
+    std::vector<Index> out;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const InteractionGroup& G = groups[g];
+      for (std::size_t p = P.pairLo[g][t]; p < P.pairLo[g][t + 1]; ++p) {
+        const PairRef& q = G.pairs[p];
+        if (q.i < lo || q.i >= hi) out.push_back(q.i);
+        if (q.j < lo || q.j >= hi) out.push_back(q.j);
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    touched[t] = std::move(out);
+#pragma omp barrier
+    // Each thread marks its own range, from every list.
+    for (const auto& v : touched)
+      for (auto it = std::lower_bound(v.begin(), v.end(), lo); it != v.end() && *it < hi; ++it)
+        isOuter[*it] = 1;
+  }
+}
+
 // Within each thread's range, the outer bodies go last (in their order), so
 // that the cache lines another thread reads hold outer bodies only: an inner
 // body's lines then never travel between cores. Done after a rebuild, before
@@ -188,20 +207,24 @@ bool Simulation::groupOuterBodies() {
   const Partition& P = *part_;
   const std::size_t n = bodies.size();
   const std::vector<std::uint8_t>& isOuter = P.isOuter;
-  std::vector<Index> perm;
-  perm.reserve(n);
-  for (int t = 0; t < P.nt; ++t) {
-    const Index lo = P.bodyLo[std::size_t(t)], hi = P.bodyLo[std::size_t(t) + 1];
+  // Each thread orders its own range (perm[k] stays in k's range).
+  std::vector<Index> perm(n), where(n);
+  int moved = 0;
+#pragma omp parallel num_threads(P.nt) reduction(| : moved)
+  {
+    const std::size_t t = std::size_t(omp_get_thread_num());
+    const Index lo = P.bodyLo[t], hi = P.bodyLo[t + 1];
+    Index w = lo;
     for (Index k = lo; k < hi; ++k)
-      if (!isOuter[k]) perm.push_back(k);
+      if (!isOuter[k]) perm[w++] = k;
     for (Index k = lo; k < hi; ++k)
-      if (isOuter[k]) perm.push_back(k);
+      if (isOuter[k]) perm[w++] = k;
+    for (Index k = lo; k < hi; ++k) {
+      where[perm[k]] = k;
+      moved |= perm[k] != k;
+    }
   }
-  bool identity = true;
-  for (std::size_t k = 0; identity && k < n; ++k) identity = perm[k] == Index(k);
-  if (identity) return false;
-  std::vector<Index> where(n);
-  for (std::size_t k = 0; k < n; ++k) where[perm[k]] = Index(k);
+  if (!moved) return false;
   bodies.permute(perm);
   rebuildIdMap();
   broad_.renumber(bodies, where);
@@ -601,7 +624,12 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
         }
       }
       S.stopX = (pending && S.stopX) || motionError;
-      tMotion += secondsSince(tm);
+      const auto ti = StepClock::now();
+      tMotion += std::chrono::duration<double>(ti - tm).count();
+      // The inner bodies are where this step leaves them: check them now,
+      // while the others may still be computing contacts.
+      S.movedInner = !S.stopX && broad_.movedWithin(bodies, lo, P.innerEnd[std::size_t(tid)]);
+      tWatch += secondsSince(ti);
       const auto tx = StepClock::now();
 #pragma omp barrier
       bool stop = false;
@@ -617,7 +645,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
       }
       const auto tw = StepClock::now();
       tMotion += std::chrono::duration<double>(tw - tm).count();
-      S.movedY = broad_.movedWithin(bodies, lo, hi);
+      S.movedY = S.movedInner || broad_.movedWithin(bodies, P.innerEnd[std::size_t(tid)], hi);
       S.stopY = bool(motionError);
       tm = StepClock::now();
       tWatch += std::chrono::duration<double>(tm - tw).count();

@@ -113,28 +113,33 @@ TEST_CASE("concrete: a higher binding force slows the V-funnel discharge") {
   INFO("half-discharge time: F_b = 1e-2 N " << sticky << " s, F_b = 1e-3 N " << sandy << " s");
   REQUIRE(std::isfinite(sandy));
   CHECK(sandy < 1.0);
-  // Measured with a third slab more (1 350 spheres): 0.179 s vs 0.165 s
-  // (x 1.09); the full scenarios give x 1.10. Equal binding gives x 1.00.
+  // Measured (capture distance 0.75 mm, the kernel that keeps contact
+  // history across rebuilds): 0.159 s vs 0.143 s (x 1.11); fill seeds 6 / 7
+  // of this batch x 1.10 / x 1.15; the full scenarios give x 1.12. Equal
+  // binding gives x 1.00.
   CHECK((!std::isfinite(sticky) || sticky > 1.04 * sandy));
 }
 
 // The slices of scenarios/lbox-slice.yaml and lbox-2bars-slice.yaml: one
 // bar pitch of the L-box, periodic in y (53 mm: a 41 mm gap; 71 mm: 59 mm),
 // a 19 cm column of the cohesive concrete (F_b = 1e-2 N, 3.9 mortar weights)
-// in a vertical part 50 mm deep; 2 068 and 2 756 spheres, 27-39 CPU-s together.
-// Both start to pass the bars 0.3-0.4 s after the opening.
+// in a vertical part 50 mm deep; 2 068 and 2 756 spheres, about 23 CPU-s
+// together. The 59 mm gap starts to pass 0.26-0.28 s after the opening, the
+// 41 mm gap (when it passes) 0.38 s.
 TEST_CASE("concrete: wider bar spacing lets more concrete through the L-box") {
   const double narrow = passedFraction("lbox-slice"), wide = passedFraction("lbox-2bars-slice");
   INFO("mass fraction past the bars 0.6 s after the opening: 41 mm gap " << narrow << ", 59 mm gap "
                                                                          << wide);
   // One flow is one sample of a chaotic process: the rounding of the kernel
-  // moves these numbers. Measured here (to 1.02 s): 0 vs 0.203 at 0335d98,
-  // 0.0909 vs 0.231 at 08f78ba, 0.0715 vs 0.211 before. vedo-sim to 1.0 s,
-  // fill seeds 31 (the files) / 32 / 33: 41 mm 0.064 / 0.056 / 0.0016 and
-  // 0.023 (32) / 0.0036 (33) after 08f78ba; 59 mm 0.169 to 0.214. Overall
-  // 41 mm 0 to 0.091, 59 mm 0.169 to 0.231, narrow/wide at most 0.39. The
-  // open fraction of the width alone, 59/71 over 41/53, gives x 1.07: the
-  // difference is blocking at the bars.
+  // moves these numbers. Capture distance 0.75 mm, the kernel that keeps
+  // contact history across rebuilds: measured here (to 1.02 s) 0.0465 vs
+  // 0.256; vedo-sim to 1.0 s, fill seeds 31 (the files) / 32 / 33: 41 mm
+  // 0.046 / 0.077 / 0, 59 mm 0.250 / 0.212 / 0.215, narrow/wide at most
+  // 0.37. (The old kernel, which lost the bound flag of ~0.45 % of the
+  // contacts per rebuild, gave 41 mm 0 to 0.091 and 59 mm 0.169 to 0.231 at
+  // 1.5 mm; with every bond kept 1.5 mm passes 0.002 through 59 mm and
+  // 1.0 mm 0.11 to 0.18.) The open fraction of the width alone, 59/71 over
+  // 41/53, gives x 1.07: the difference is blocking at the bars.
   CHECK(wide > 0.1);
   CHECK(narrow < 0.5 * wide);
 }

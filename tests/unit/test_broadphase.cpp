@@ -112,3 +112,36 @@ TEST_CASE("blow-ups stop the run with a message naming the bodies and the time")
       }(),
       Catch::Contains("bodies") && Catch::Contains("overlap") && Catch::Contains("t = "));
 }
+
+TEST_CASE("contact history survives a pair turning around (orientation set by ids)") {
+  // Ball 2 orbits ball 1 while overlapping it: the pair's cells and its
+  // bodies' Morton order swap back and forth, so a pair oriented by index or
+  // by cell would come out reversed at some rebuild and lose its history.
+  const double d = 0.0199;
+  std::vector<Vec3> x{Vec3(0.5, 0.5, 0), Vec3(0.5 + d, 0.5, 0)};
+  for (int k = 0; k < 50; ++k) x.push_back(Vec3(0.1 + 0.05 * k, 0.9, 0)); // bystanders
+  DOWorld w = ballWorld(x, 0.01, 1e-4, 1.0);
+  w.system.skin = 0.002;
+  w.interactions[0].params["k"] = rawNumber(0.0); // no force: they keep overlapping
+  Assembly a = assemble(w, reg());
+  Simulation& s = *a.simulation;
+  const int steps = 600;
+  const Vec3 c = s.bodies.x[s.indexOf(1)];
+  int reversed = 0; // rebuilds after which the pair's first body is not ball 1's index
+  for (int k = 0; k < steps; ++k) {
+    const double th = 4 * M_PI * (k + 1) / steps; // two turns
+    s.bodies.x[s.indexOf(2)] = c + d * Vec3(std::cos(th), std::sin(th), 0);
+    s.step();
+    for (const auto& g : s.groups)
+      for (const auto& p : g.pairs)
+        if (s.bodies.id[p.i] == 2 && s.bodies.id[p.j] == 1) ++reversed;
+  }
+  CHECK(s.rebuilds() > 50);
+  CHECK(reversed == 0);
+  const Index i = s.indexOf(1), j = s.indexOf(2);
+  double found = -1;
+  for (const auto& g : s.groups)
+    for (std::size_t p = 0; p < g.pairs.size(); ++p)
+      if (g.pairs[p].i == i && g.pairs[p].j == j) found = g.state[p];
+  CHECK(found == steps + 1); // + the evaluation at t0
+}

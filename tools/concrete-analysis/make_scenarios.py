@@ -27,10 +27,18 @@ R_MOR, RHO_MOR = 3.0e-3, 2300.0  # mortar lumps
 KN = 1.0e3  # N/m
 RESTITUTION = 0.3  # fresh concrete is strongly damped
 MU_PARTICLES, MU_WALLS = 0.5, 0.3
-# A bond holds across a gap up to half a mortar radius (a stretched paste
-# bridge): the work to break one, F_b d_c, is then 0.98 (1e-2 N) or 0.098
-# (1e-3 N) times the work of lowering a lump by its own diameter, m g d.
-CAPTURE = 1.5e-3  # m
+# A bond holds across a gap up to a quarter of a mortar radius (a stretched
+# paste bridge): the work to break one, F_b d_c, is then 0.49 (1e-2 N) or
+# 0.049 (1e-3 N) times the work of lowering a lump by its own diameter, m g d.
+# Re-chosen after the kernel fix that keeps a contact's history across
+# neighbour rebuilds: the old kernel lost it for ~0.45 % of the contacts per
+# rebuild, releasing bonds at random, and the earlier 1.5 mm had been chosen
+# on that less cohesive concrete. With every bond kept, the 59 mm-gap L-box
+# slice passes 0.002 at 1.5 mm (seed 31) and, fill seeds 31/32/33,
+# 0.05/0.02/0.04 at 1.25 mm, 0.18/0.11/0.14 at 1.0 mm and 0.25/0.21/0.21 at 0.75 mm (41 mm gap:
+# 0.046/0.077/0): 0.75 mm restores the old kernel's ranges at 1.5 mm
+# (docs/concrete.md).
+CAPTURE = 0.75e-3  # m
 GATE_DELAY = 0.4  # s of settling behind the closed gate before it opens
 MEASURE = True  # write the measurements section (vfunnel-discharge, lbox)
 OUTPUT_EVERY = 0.02  # s

@@ -65,12 +65,15 @@ public:
   void classify(const BodyStore& b);
 
 private:
+  void keepReference(const BodyStore& b); // positions and orientations of the build
+
   Setup s_;
   std::vector<int> lookup_;
   std::size_t nShapes_ = 0, nGroups_ = 0;
-  std::vector<Vec3> ref_;    // positions at the last build
-  std::vector<Vec3> images_; // periodic shifts, [0] = 0
-  std::vector<Quat> refQ_;   // orientations at the last build
+  std::vector<Vec3> ref_;                   // positions at the last build
+  std::vector<Vec3> images_;                // periodic shifts, [0] = 0
+  std::vector<std::uint32_t> flippedImage_; // [m]: the image of shift -images_[m]
+  std::vector<Quat> refQ_;                  // orientations at the last build
   std::uint64_t rebuilds_ = 0;
   Scalar largeLimit_ = 0; // bodies above this radius are "large"
   bool classified_ = false;
@@ -80,7 +83,8 @@ private:
   struct alignas(128) FoundPairs { // one thread's pairs of one group in a build
     std::vector<PairRef> pairs;
   };
-  std::vector<FoundPairs> found_; // [thread * groups + group]
+  std::vector<FoundPairs> found_;       // [thread * groups + group]
+  std::vector<std::size_t> firstCount_; // counting sort of the found pairs by first body
 };
 
 } // namespace vedo

@@ -63,8 +63,9 @@ struct RelaxReport {
 };
 
 // The contact history of one interaction group, by body ids, as a checkpoint
-// holds it: for searched groups one row per live pair, sorted by
-// pairKey(id_i, id_j); for bonded groups one row per bond, in bond order.
+// holds it: for searched groups one row per live pair, grouped by the first
+// body's id (pairKey(id_i, id_j) >> 32; a table sorted by key is one such);
+// for bonded groups one row per bond, in bond order.
 // A row is the pair's state block (maxPoints x stateSize) then its
 // maxPoints live flags (0 or 1).
 struct GroupHistory {
@@ -209,6 +210,7 @@ private:
   // before (only renumbered within each thread's range).
   void partitionWork(bool keepSplit = false);
   void splitWork(int nt);
+  void markOuterBodies();
   void ensurePartition();
   bool groupOuterBodies();
   MotionContext contextAt(std::uint64_t step, Scalar t) const;
