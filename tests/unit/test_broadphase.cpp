@@ -27,6 +27,18 @@ std::set<std::pair<BodyId, BodyId>> listed(const Simulation& s) {
     }
   return out;
 }
+
+// Balls 1 and 2 at a and b (overlapping), 50 bystanders in a row at height y,
+// under the counting law without force: the pair keeps overlapping and its
+// history counts the steps it has been in contact.
+Assembly touchingPair(const Vec3& a, const Vec3& b, double y) {
+  std::vector<Vec3> x{a, b};
+  for (int k = 0; k < 50; ++k) x.push_back(Vec3(0.1 + 0.05 * k, y, 0));
+  DOWorld w = ballWorld(x, 0.01, 1e-4, 1.0);
+  w.system.skin = 0.002;
+  w.interactions[0].params["k"] = rawNumber(0.0);
+  return assemble(w, reg());
+}
 } // namespace
 
 TEST_CASE("linked cells find exactly the pairs within reach (against brute force)") {
@@ -78,12 +90,7 @@ TEST_CASE("periodic boundaries: pairs across the cell are found with the right i
 TEST_CASE("contact history survives neighbour rebuilds and spatial re-sorting") {
   // Two overlapping balls drifting together through many rebuilds: the
   // counting law's history must equal the number of steps in contact.
-  std::vector<Vec3> x{Vec3(0, 0, 0), Vec3(0.0199, 0, 0)};
-  for (int k = 0; k < 50; ++k) x.push_back(Vec3(0.1 + 0.05 * k, 0.3, 0)); // bystanders
-  DOWorld w = ballWorld(x, 0.01, 1e-4, 1.0);
-  w.system.skin = 0.002;
-  w.interactions[0].params["k"] = rawNumber(0.0); // no force: they keep overlapping
-  Assembly a = assemble(w, reg());
+  Assembly a = touchingPair(Vec3(0, 0, 0), Vec3(0.0199, 0, 0), 0.3);
   Simulation& s = *a.simulation;
   for (std::size_t k = 0; k < s.bodies.size(); ++k) s.bodies.v[k] = Vec3(0.37, 0.11, 0);
   const int steps = 300;
@@ -118,12 +125,7 @@ TEST_CASE("contact history survives a pair turning around (orientation set by id
   // bodies' Morton order swap back and forth, so a pair oriented by index or
   // by cell would come out reversed at some rebuild and lose its history.
   const double d = 0.0199;
-  std::vector<Vec3> x{Vec3(0.5, 0.5, 0), Vec3(0.5 + d, 0.5, 0)};
-  for (int k = 0; k < 50; ++k) x.push_back(Vec3(0.1 + 0.05 * k, 0.9, 0)); // bystanders
-  DOWorld w = ballWorld(x, 0.01, 1e-4, 1.0);
-  w.system.skin = 0.002;
-  w.interactions[0].params["k"] = rawNumber(0.0); // no force: they keep overlapping
-  Assembly a = assemble(w, reg());
+  Assembly a = touchingPair(Vec3(0.5, 0.5, 0), Vec3(0.5 + d, 0.5, 0), 0.9);
   Simulation& s = *a.simulation;
   const int steps = 600;
   const Vec3 c = s.bodies.x[s.indexOf(1)];
