@@ -69,6 +69,27 @@ bool BroadPhase::movedWithin(const BodyStore& b, Index lo, Index hi) const {
 }
 
 namespace {
+// Appends the pairs of lists 0 .. nLists-1 (list(k)) to out, ordered by first
+// body, and empties the lists: a counting sort, so pairs of one first body
+// keep their order (the lists taken in turn). n: bodies; count: scratch.
+template <class List>
+void appendByFirst(std::vector<PairRef>& out, std::size_t nLists, List list, std::size_t n,
+                   std::vector<std::size_t>& count) {
+  const std::size_t base = out.size();
+  count.assign(n + 1, 0);
+  std::size_t total = 0;
+  for (std::size_t l = 0; l < nLists; ++l) {
+    total += list(l).size();
+    for (const PairRef& q : list(l)) ++count[q.i + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) count[k + 1] += count[k];
+  out.resize(base + total);
+  for (std::size_t l = 0; l < nLists; ++l) {
+    for (const PairRef& q : list(l)) out[base + count[q.i]++] = q;
+    list(l).clear();
+  }
+}
+
 std::uint64_t spread(std::uint64_t v) { // 21 bits -> every third bit
   v &= 0x1fffff;
   v = (v | v << 32) & 0x1f00000000ffffull;
@@ -211,24 +232,11 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
   // The same, ordered by first body (a pair found from its second body comes
   // out reversed, see emit): a counting sort that costs about the copy.
   auto joinByFirst = [&]() {
-    for (std::size_t g = 0; g < ng; ++g) {
-      std::vector<PairRef>& out = groups[g].pairs;
-      const std::size_t base = out.size();
-      firstCount_.assign(n + 1, 0);
-      std::size_t total = 0;
-      for (std::size_t t = 0; t < std::size_t(nt); ++t) {
-        total += found_[t * ng + g].pairs.size();
-        for (const PairRef& q : found_[t * ng + g].pairs) ++firstCount_[q.i + 1];
-      }
-      for (std::size_t k = 0; k < n; ++k) firstCount_[k + 1] += firstCount_[k];
-      out.resize(base + total);
-      // Pairs of one first body keep the order of a serial search.
-      for (std::size_t t = 0; t < std::size_t(nt); ++t) {
-        std::vector<PairRef>& l = found_[t * ng + g].pairs;
-        for (const PairRef& q : l) out[base + firstCount_[q.i]++] = q;
-        l.clear();
-      }
-    }
+    for (std::size_t g = 0; g < ng; ++g)
+      appendByFirst(
+          groups[g].pairs, std::size_t(nt),
+          [&](std::size_t t) -> std::vector<PairRef>& { return found_[t * ng + g].pairs; }, n,
+          firstCount_);
   };
   auto emit = [&](Index i, Index j, std::uint32_t image) {
     const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
@@ -415,6 +423,16 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     }
   join();
 
+  // A group that got pairs from both passes (large and small bodies of one
+  // shape) is sorted again: every searched list leaves ordered by first body.
+  for (auto& g : groups) {
+    const auto byI = [](const PairRef& p, const PairRef& q) { return p.i < q.i; };
+    if (g.bonded || std::is_sorted(g.pairs.begin(), g.pairs.end(), byI)) continue;
+    std::vector<PairRef> all;
+    all.swap(g.pairs);
+    appendByFirst(
+        g.pairs, 1, [&](std::size_t) -> std::vector<PairRef>& { return all; }, n, firstCount_);
+  }
   keepReference(b);
   ++rebuilds_;
 }

@@ -19,18 +19,6 @@ std::uint64_t pairKey(BodyId a, BodyId b) {
   return (std::uint64_t(a) << 32) ^ std::uint64_t(b);
 }
 
-// Pairs by first body, keeping the order of those with the same one (a
-// counting sort: linear, where a comparison sort is not).
-void sortByFirst(std::vector<PairRef>& pairs) {
-  Index n = 0;
-  for (const PairRef& q : pairs) n = std::max(n, q.i + 1);
-  std::vector<std::size_t> start(std::size_t(n) + 1, 0);
-  for (const PairRef& q : pairs) ++start[std::size_t(q.i) + 1];
-  for (std::size_t k = 0; k < std::size_t(n); ++k) start[k + 1] += start[k];
-  std::vector<PairRef> sorted(pairs.size());
-  for (const PairRef& q : pairs) sorted[start[q.i]++] = q;
-  pairs.swap(sorted);
-}
 } // namespace
 
 void Simulation::configure(Scalar dt, std::uint64_t nSteps, std::uint64_t outEvery,
@@ -200,9 +188,8 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
       }
       continue;
     }
-    // Pairs ordered by i keep each thread's batches on its own bodies.
-    const auto byI = [](const PairRef& a, const PairRef& b) { return a.i < b.i; };
-    if (!std::is_sorted(G.pairs.begin(), G.pairs.end(), byI)) sortByFirst(G.pairs);
+    // The broad phase leaves the pairs ordered by i, which keeps each
+    // thread's batches on its own bodies.
     const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
     const unsigned mp = G.maxPoints;
     // Sized, not filled: the loop below writes every element (the carried

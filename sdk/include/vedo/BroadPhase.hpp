@@ -41,8 +41,8 @@ public:
   std::vector<Index> mortonOrder(const BodyStore& b) const;
   // Puts bodies back into the periodic cell.
   void wrap(BodyStore& b) const;
-  // Finds candidate pairs for every searched group and records the reference
-  // positions for the displacement check.
+  // Finds candidate pairs for every searched group, each list ordered by
+  // first body, and records the reference positions for the displacement check.
   void build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
              std::vector<InteractionGroup>& groups);
 
