@@ -18,7 +18,6 @@ namespace {
 std::uint64_t pairKey(BodyId a, BodyId b) {
   return (std::uint64_t(a) << 32) ^ std::uint64_t(b);
 }
-
 } // namespace
 
 void Simulation::configure(Scalar dt, std::uint64_t nSteps, std::uint64_t outEvery,
@@ -55,7 +54,7 @@ void Simulation::rebuildIdMap() {
   // Each motion kind's bodies in index order: counted per thread over static
   // ranges, then written at each range's offset.
   const int nt = parallel ? omp_get_max_threads() : 1;
-  std::vector<std::size_t> count(std::size_t(nt) * nm + nm, 0); // [thread][kind], then totals
+  std::vector<std::size_t> count(std::size_t(nt) * nm, 0); // [thread][kind]
 #pragma omp parallel num_threads(nt) if (parallel)
   {
     const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
@@ -75,7 +74,6 @@ void Simulation::rebuildIdMap() {
         count[u * nm + m] = at;
         at += c;
       }
-      count[std::size_t(nt) * nm + m] = at;
       motions[m].bodies.resize(at);
     }
     std::vector<std::size_t> at(count.begin() + std::ptrdiff_t(t * nm),
@@ -103,7 +101,6 @@ GroupHistory Simulation::collectHistory(std::size_t g) const {
   const int nt = parallel ? omp_get_max_threads() : 1;
   std::vector<std::size_t> liveBefore(std::size_t(nt) + 1, 0);
   std::vector<std::size_t> live; // the live pairs, in pair order
-  BodyId maxId = 0;
 #pragma omp parallel num_threads(nt) if (parallel)
   {
     const std::size_t t = std::size_t(omp_get_thread_num()), T = std::size_t(omp_get_num_threads());
@@ -116,14 +113,13 @@ GroupHistory Simulation::collectHistory(std::size_t g) const {
     {
       for (std::size_t u = 0; u < T; ++u) liveBefore[u + 1] += liveBefore[u];
       live.resize(liveBefore[T]);
-      for (BodyId id : bodies.id) maxId = std::max(maxId, id);
     }
     std::size_t w = liveBefore[t];
     for (std::size_t p = lo; p < hi; ++p)
       if (isLive(p)) live[w++] = p;
   }
-  // A counting sort by the first body's id.
-  std::vector<std::size_t> start(std::size_t(maxId) + 2, 0);
+  // A counting sort by the first body's id (every id is below the id map's size).
+  std::vector<std::size_t> start(idToIndex_.size() + 1, 0);
   for (std::size_t p : live) ++start[std::size_t(bodies.id[G.pairs[p].i]) + 1];
   for (std::size_t a = 1; a < start.size(); ++a) start[a] += start[a - 1];
   std::vector<std::size_t> order(live.size());
