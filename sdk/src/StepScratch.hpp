@@ -4,6 +4,7 @@
 
 #include "vedo/Simulation.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <vector>
@@ -45,6 +46,11 @@ struct alignas(128) Simulation::ThreadScratch {
   // (written just before it, read just after it, so never while written).
   bool stopX = false, stopY = false, movedY = false;
   bool movedInner = false; // one of this thread's inner bodies moved far: a rebuild is due
+  // How many contact phases this thread has finished in the current fused
+  // loop: the arrival half of a split barrier (Stepping.cpp). On a line of
+  // its own, since the others poll it while this thread works.
+  alignas(128) std::atomic<std::uint64_t> contactsDone{0};
+  char padding[128 - sizeof(std::atomic<std::uint64_t>)];
 };
 
 // Thread t owns the bodies [bodyLo[t], bodyLo[t+1]) and, in each searched

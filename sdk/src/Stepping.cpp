@@ -11,9 +11,12 @@
 //
 // In the fused loop (advance), a thread moves its inner bodies (those no other
 // thread reads or pushes during contacts) as soon as its own contacts are done,
-// while the others finish theirs; only its outer bodies wait for the barrier.
-// Two barriers per step and no fork: at 10 000 bodies a step is 0.1 ms, and
-// forking a team costs several microseconds on a virtual machine. Moving a
+// while the others finish theirs; only its outer bodies wait, until every
+// thread has announced the end of its contacts (a split barrier: announced
+// before the inner bodies move, awaited after, so a thread whose contacts took
+// longer does not hold up the others' inner motion). One full barrier per step
+// and no fork: at 10 000 bodies a step is 0.1 ms, and forking a team costs
+// several microseconds on a virtual machine. Moving a
 // cache line between this VM's two CPUs costs 50-230 ns (bench/latency), so
 // what one thread writes the other should read as little as possible.
 #include "StepScratch.hpp"
@@ -24,6 +27,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <thread>
 
 namespace vedo {
 
@@ -34,6 +38,20 @@ constexpr std::size_t kChunk = 256;
 
 // A detector must write its records in pair order (ContactDetector::detect);
 // the history bookkeeping relies on it.
+// Waits until `done` reaches `count`, spinning briefly, then yielding: with
+// more threads than free CPUs the thread it waits for needs the CPU.
+void awaitCount(const std::atomic<std::uint64_t>& done, std::uint64_t count) {
+  for (int spin = 0; done.load(std::memory_order_acquire) < count; ++spin) {
+    if (spin < 20000) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
+
 [[noreturn]] __attribute__((noinline, cold)) void detectorOutOfOrder(const InteractionGroup& G) {
   throw SimulationFault("the contact detector of interaction group '" + G.name +
                         "' wrote its contact records out of pair order (or twice for one pair); "
@@ -596,7 +614,10 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
   const Scalar t0 = t_;
   std::uint64_t rounds = 0; // rounds whose motion is done (all threads agree)
   bool rebuildDue = false;  // the last of them still needs its rebuild and contacts
-  for (auto& s : scratch_) s->exchanged = 0;
+  for (auto& s : scratch_) {
+    s->exchanged = 0;
+    s->contactsDone.store(0, std::memory_order_relaxed); // the fork orders this before any use
+  }
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
@@ -605,7 +626,8 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
     const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
     std::uint64_t s = step0;
     Scalar t = t0;
-    bool pending = false; // this region computed the last contacts: remote impacts to apply
+    bool pending = false;     // this region computed the last contacts: remote impacts to apply
+    std::uint64_t phases = 0; // contact phases done in this region (by every thread alike)
     std::exception_ptr motionError;
     // Each thread's own time in each phase; a wait at a barrier counts to the
     // phase the others are finishing. The timers get the means over threads.
@@ -623,25 +645,32 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
           motionError = std::current_exception();
         }
       }
-      S.stopX = (pending && S.stopX) || motionError;
       const auto ti = StepClock::now();
       tMotion += std::chrono::duration<double>(ti - tm).count();
       // The inner bodies are where this step leaves them: check them now,
       // while the others may still be computing contacts.
-      S.movedInner = !S.stopX && broad_.movedWithin(bodies, lo, P.innerEnd[std::size_t(tid)]);
+      S.movedInner = !motionError && broad_.movedWithin(bodies, lo, P.innerEnd[std::size_t(tid)]);
       tWatch += secondsSince(ti);
-      const auto tx = StepClock::now();
-#pragma omp barrier
-      bool stop = false;
-      for (int o = 0; o < nt; ++o) stop = stop || scratch_[std::size_t(o)]->stopX;
-      tContact += secondsSince(tx);
-      if (stop) break;
+      if (pending) {
+        // The wait half of the split barrier: every thread's contacts are
+        // done, so its impacts on this thread's outer bodies are queued and
+        // nobody reads those bodies until the barrier below.
+        const auto tx = StepClock::now();
+        for (int o = 0; o < nt; ++o)
+          if (o != tid) awaitCount(scratch_[std::size_t(o)]->contactsDone, phases);
+        bool stop = false;
+        for (int o = 0; o < nt; ++o) stop = stop || scratch_[std::size_t(o)]->stopX;
+        tContact += secondsSince(tx);
+        if (stop) break;
+      }
       tm = StepClock::now();
       if (pending) applyRemote(tid);
-      try {
-        S.exchanged += moveOwn(tid, half, true, s, t);
-      } catch (...) {
-        motionError = std::current_exception();
+      if (!motionError) {
+        try {
+          S.exchanged += moveOwn(tid, half, true, s, t);
+        } catch (...) {
+          motionError = std::current_exception();
+        }
       }
       const auto tw = StepClock::now();
       tMotion += std::chrono::duration<double>(tw - tm).count();
@@ -664,7 +693,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
       }
 #pragma omp barrier
       bool moved = false;
-      stop = false;
+      bool stop = false;
       for (int o = 0; o < nt; ++o) {
         moved = moved || scratch_[std::size_t(o)]->movedY;
         stop = stop || scratch_[std::size_t(o)]->stopY;
@@ -683,6 +712,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
       contactPhase(tid, s, t, captureContacts_ && isOutputStepAt(s));
       pending = true;
       S.stopX = bool(S.error) || S.worst > maxOverlapRatio_;
+      S.contactsDone.store(++phases, std::memory_order_release); // the arrival half
       tContact += secondsSince(tm);
     }
     if (pending) {
