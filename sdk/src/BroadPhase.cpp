@@ -8,7 +8,6 @@
 #include <cmath>
 #include <limits>
 #include <omp.h>
-#include <parallel/algorithm>
 
 namespace vedo {
 
@@ -145,15 +144,44 @@ std::vector<Index> BroadPhase::mortonOrder(const BodyStore& b) const {
     }
     key[k] = {code, b.id[k], Index(k)};
   }
-  const auto before = [](const Key& a, const Key& c) {
-    return a.code < c.code || (a.code == c.code && a.id < c.id);
-  };
-  // Ids are unique, so the order is total and the sorted sequence is the
-  // same whichever way (or on however many threads) it is sorted.
-  if (parallel)
-    __gnu_parallel::sort(key.begin(), key.end(), before);
-  else
-    std::sort(key.begin(), key.end(), before);
+  // Sorted by code with a radix sort over the bits that differ between the
+  // bounded bodies (a few cells a side: two or three byte passes, where a
+  // comparison sort took most of the rebuild's sorting time), the unbounded
+  // ones after them, then runs of equal codes by id. Ids are unique, so the
+  // order is total: the same whatever the order before.
+  const std::uint64_t unbounded = ~std::uint64_t(0);
+  std::uint64_t any = 0, all = unbounded;
+  std::size_t bounded = 0;
+  for (const Key& k : key)
+    if (k.code != unbounded) {
+      any |= k.code;
+      all &= k.code;
+      ++bounded;
+    }
+  std::vector<Key> tmp(n);
+  {
+    // The unbounded bodies go to the end, each part in its order.
+    std::size_t front = 0, back = bounded;
+    for (const Key& k : key) tmp[k.code != unbounded ? front++ : back++] = k;
+    key.swap(tmp);
+  }
+  const std::uint64_t differ = any ^ all;
+  for (int shift = 0; shift < 64; shift += 8) {
+    if (!((differ >> shift) & 0xff)) continue; // every body has the same byte here
+    std::size_t start[257] = {};
+    for (std::size_t k = 0; k < bounded; ++k) ++start[((key[k].code >> shift) & 0xff) + 1];
+    for (int d = 0; d < 256; ++d) start[d + 1] += start[d];
+    for (std::size_t k = 0; k < bounded; ++k) tmp[start[(key[k].code >> shift) & 0xff]++] = key[k];
+    std::copy(tmp.begin(), tmp.begin() + std::ptrdiff_t(bounded), key.begin());
+  }
+  const auto byId = [](const Key& a, const Key& c) { return a.id < c.id; };
+  for (std::size_t first = 0; first < n;) {
+    std::size_t last = first + 1;
+    while (last < n && key[last].code == key[first].code) ++last;
+    if (last - first > 1)
+      std::sort(key.begin() + std::ptrdiff_t(first), key.begin() + std::ptrdiff_t(last), byId);
+    first = last;
+  }
   std::vector<Index> perm(n);
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t k = 0; k < n; ++k) perm[k] = key[k].k;
