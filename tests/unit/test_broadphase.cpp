@@ -147,3 +147,55 @@ TEST_CASE("contact history survives a pair turning around (orientation set by id
       if (g.pairs[p].i == i && g.pairs[p].j == j) found = g.state[p];
   CHECK(found == steps + 1); // + the evaluation at t0
 }
+
+TEST_CASE("Morton order depends on positions and ids alone; unbounded bodies last, ties by id") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec3> x;
+  for (int k = 0; k < 3000; ++k) x.push_back(Vec3(u(rng), u(rng), 0.5 * u(rng)));
+  for (int k = 0; k < 5; ++k) x.push_back(Vec3(0.25, 0.25, 0.25)); // one Morton cell
+  Assembly a = assemble(ballWorld(x, 0.005, 1e-5, 1e-4), reg());
+  Simulation& s = *a.simulation;
+  BodyStore& b = s.bodies;
+  const BodyId stacked0 = BodyId(3000), unbounded0 = BodyId(17), unbounded1 = BodyId(2000);
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.id[k] == unbounded0 || b.id[k] == unbounded1)
+      b.radius[k] = std::numeric_limits<Scalar>::infinity();
+  const auto idsInOrder = [&]() {
+    const std::vector<Index> perm = s.broadPhase().mortonOrder(b);
+    REQUIRE(perm.size() == b.size());
+    std::vector<BodyId> ids;
+    std::vector<char> seen(b.size(), 0);
+    for (Index k : perm) {
+      REQUIRE(k < b.size());
+      CHECK(!seen[k]);
+      seen[k] = 1;
+      ids.push_back(b.id[k]);
+    }
+    return ids;
+  };
+  const std::vector<BodyId> first = idsInOrder();
+  // Any order before gives the same order after.
+  std::vector<Index> shuffle(b.size());
+  for (std::size_t k = 0; k < shuffle.size(); ++k) shuffle[k] = Index(k);
+  std::shuffle(shuffle.begin(), shuffle.end(), rng);
+  b.permute(shuffle);
+  CHECK(idsInOrder() == first);
+  // The unbounded bodies go last, by id.
+  REQUIRE(first.size() == x.size());
+  CHECK(first[first.size() - 2] == unbounded0);
+  CHECK(first.back() == unbounded1);
+  // The bodies of one cell are together, by id (1-based ids: 3001 .. 3005).
+  const auto at = std::find(first.begin(), first.end(), stacked0 + 1);
+  REQUIRE(first.end() - at >= 5);
+  for (int k = 0; k < 5; ++k) CHECK(at[k] == stacked0 + 1 + BodyId(k));
+  // Neighbours in the order are neighbours in space: consecutive bodies are
+  // far closer than in a random order (mean gap 0.5 in the unit box).
+  std::vector<Index> byId(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) byId[std::size_t(b.id[k] - 1)] = Index(k);
+  double gap = 0;
+  for (std::size_t k = 1; k + 2 < first.size(); ++k)
+    gap += (b.x[byId[std::size_t(first[k] - 1)]] - b.x[byId[std::size_t(first[k - 1] - 1)]]).norm();
+  gap /= double(first.size() - 3);
+  CHECK(gap < 0.08);
+}
