@@ -163,8 +163,13 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
                    ? Scalar(0)
                    : *std::min_element(bodies.radius.begin(), bodies.radius.end());
   broad_.wrap(bodies);
+  bool grouped = false; // the outer bodies already go last (groupInOrder)
   if (sort || (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0)) {
-    bodies.permute(broad_.mortonOrder(bodies));
+    std::vector<Index> order = broad_.mortonOrder(bodies);
+    // Not when leaving a checkpointed state: a restored run, which has no
+    // pairs yet to predict from, must come to the same order.
+    grouped = !sort && groupInOrder(order);
+    bodies.permute(order);
     rebuildIdMap();
   }
   broad_.build(bodies, shapes, groups);
@@ -231,8 +236,12 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
       }
     }
   }
-  partitionWork();
-  if (part_->nt > 1 && groupOuterBodies()) partitionWork(true);
+  if (grouped) {
+    partitionWork(Split::SameBodies);
+  } else {
+    partitionWork();
+    if (part_->nt > 1 && groupOuterBodies()) partitionWork(Split::Same);
+  }
   timers_.neighbours += secondsSince(t0);
 }
 

@@ -85,8 +85,6 @@ void Simulation::splitWork(int nt) {
   P.bodies = n;
   P.bodyLo.assign(std::size_t(nt) + 1, Index(n));
   P.bodyLo[0] = 0;
-  P.pairLo.assign(groups.size(), std::vector<std::size_t>(std::size_t(nt) + 1, 0));
-  P.pairCount.resize(groups.size());
   const auto byI = [](const PairRef& a, Index v) { return a.i < v; };
   if (nt > 1) {
     // Bodies are split so that each thread has about the same work in a step:
@@ -131,21 +129,105 @@ void Simulation::splitWork(int nt) {
       P.bodyLo[std::size_t(t)] = a;
     }
   }
+  setPairRanges();
+}
+
+// Partition::pairLo for the bodies' split.
+void Simulation::setPairRanges() {
+  Partition& P = *part_;
+  const std::size_t nt = std::size_t(P.nt);
+  const auto byI = [](const PairRef& a, Index v) { return a.i < v; };
+  P.pairLo.assign(groups.size(), std::vector<std::size_t>(nt + 1, 0));
+  P.pairCount.resize(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const InteractionGroup& G = groups[g];
     const std::size_t np = G.pairs.size();
     std::vector<std::size_t>& lo = P.pairLo[g];
     P.pairCount[g] = np;
-    lo[std::size_t(nt)] = np;
-    for (int t = 1; t < nt; ++t)
-      lo[std::size_t(t)] = G.bonded ? np * std::size_t(t) / std::size_t(nt)
-                                    : std::size_t(std::lower_bound(G.pairs.begin(), G.pairs.end(),
-                                                                   P.bodyLo[std::size_t(t)], byI) -
-                                                  G.pairs.begin());
+    lo[nt] = np;
+    for (std::size_t t = 1; t < nt; ++t)
+      lo[t] = G.bonded
+                  ? np * t / nt
+                  : std::size_t(std::lower_bound(G.pairs.begin(), G.pairs.end(), P.bodyLo[t], byI) -
+                                G.pairs.begin());
   }
 }
 
-void Simulation::partitionWork(bool keepSplit) {
+// Before the bodies are put in `order` (new index -> old), the split and the
+// grouping of groupOuterBodies for that order, predicted from the pairs of
+// the last rebuild: between rebuilds a body moves at most half the skin, so
+// the pairs, and with them the work per body and who reads whom, change
+// little. Composes the grouping into `order` and keeps the split (the pair
+// ranges follow the new lists: partitionWork(Split::SameBodies)); a body
+// mispredicted as inner costs only some sharing of cache lines, since the
+// inner and outer lists are made from the new pairs. False (nothing done)
+// without a split to start from.
+bool Simulation::groupInOrder(std::vector<Index>& order) {
+  Partition& P = *part_;
+  const std::size_t n = bodies.size();
+  const int nt = P.nt;
+  bool stale = nt < 2 || P.bodies != n || order.size() != n || P.pairCount.size() != groups.size();
+  for (std::size_t g = 0; !stale && g < groups.size(); ++g)
+    stale = P.pairCount[g] != groups[g].pairs.size();
+  if (stale) return false;
+  std::vector<Index> where(n);
+  for (std::size_t k = 0; k < n; ++k) where[order[k]] = Index(k);
+  // The work model of splitWork, per body in the new order.
+  std::vector<double> work(n + 1, 8.0);
+  work[n] = 0;
+  for (const InteractionGroup& G : groups) {
+    if (G.bonded) continue;
+    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
+      bool any = false;
+      for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
+      work[where[G.pairs[p].i]] += any ? 3.5 + 8.5 : 3.5;
+    }
+  }
+  double total = 0;
+  for (std::size_t k = 0; k < n; ++k) total += work[k];
+  std::vector<Index> lo(std::size_t(nt) + 1, Index(n));
+  lo[0] = 0;
+  {
+    double before = 0; // work of the bodies before k
+    std::size_t k = 0;
+    for (int t = 1; t < nt; ++t) {
+      const double target = total * double(t) / double(nt);
+      while (k < n && before < target) before += work[k++];
+      lo[std::size_t(t)] = Index(k);
+    }
+  }
+  const auto ownerOf = [&](Index k) {
+    return std::size_t(std::upper_bound(lo.begin(), lo.end(), k) - lo.begin()) - 1;
+  };
+  std::vector<std::uint8_t> outer(n, 0);
+  for (const InteractionGroup& G : groups) {
+    const std::size_t np = G.pairs.size();
+    for (std::size_t t = 0; t < std::size_t(nt); ++t) {
+      // Searched pairs belong to their first body's thread, bonds by count.
+      const std::size_t p0 = G.bonded ? np * t / std::size_t(nt) : 0;
+      const std::size_t p1 = G.bonded ? np * (t + 1) / std::size_t(nt) : (t == 0 ? np : 0);
+      for (std::size_t p = p0; p < p1; ++p) {
+        const Index i = where[G.pairs[p].i], j = where[G.pairs[p].j];
+        const std::size_t owner = G.bonded ? t : ownerOf(i);
+        if (ownerOf(i) != owner) outer[i] = 1;
+        if (ownerOf(j) != owner) outer[j] = 1;
+      }
+    }
+  }
+  std::vector<Index> grouped(n);
+  for (std::size_t t = 0; t < std::size_t(nt); ++t) {
+    Index w = lo[t];
+    for (Index k = lo[t]; k < lo[t + 1]; ++k)
+      if (!outer[k]) grouped[w++] = order[k];
+    for (Index k = lo[t]; k < lo[t + 1]; ++k)
+      if (outer[k]) grouped[w++] = order[k];
+  }
+  order.swap(grouped);
+  P.bodyLo = lo;
+  return true;
+}
+
+void Simulation::partitionWork(Split split) {
   Partition& P = *part_;
   const std::size_t n = bodies.size();
   std::size_t totalPairs = 0;
@@ -153,7 +235,11 @@ void Simulation::partitionWork(bool keepSplit) {
   // Below a few chunks of work, or a few thousand bodies, sharing costs more
   // than it saves.
   const int nt = (n > 4096 || totalPairs > 16 * kChunk) ? std::max(1, int(scratch_.size())) : 1;
-  if (!(keepSplit && P.nt == nt && P.bodies == n)) splitWork(nt);
+  const bool same = P.nt == nt && P.bodies == n;
+  if (split == Split::SameBodies && same)
+    setPairRanges();
+  else if (!(split == Split::Same && same))
+    splitWork(nt);
   P.inner.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   P.outer.assign(std::size_t(nt), std::vector<std::vector<Index>>(motions.size()));
   P.isOuter.clear();

@@ -206,10 +206,13 @@ private:
   // Stepping.cpp: the split of a step's work between threads and the fused
   // loop that runs rounds in one parallel region until a rebuild is due.
   struct Partition;
-  // After a rebuild; keepSplit: the same bodies and pairs per thread as
-  // before (only renumbered within each thread's range).
-  void partitionWork(bool keepSplit = false);
+  // After a rebuild: a new split, the same bodies per thread (new pairs), or
+  // the same bodies and pairs (only renumbered within each thread's range).
+  enum class Split { Fresh, SameBodies, Same };
+  void partitionWork(Split split = Split::Fresh);
   void splitWork(int nt);
+  void setPairRanges();
+  bool groupInOrder(std::vector<Index>& order);
   void markOuterBodies();
   void ensurePartition();
   bool groupOuterBodies();
