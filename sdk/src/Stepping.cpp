@@ -76,6 +76,45 @@ void Simulation::initialize() {
   computeImpacts();
 }
 
+// Per body, in the order given by `where` (old index -> new; null: as they
+// are), its work in a step by the cost model measured on the settle
+// benchmark: 8 ns a body, 3.5 a pair, 8.5 a touching contact, counted at the
+// pair's first body (bonds are shared out by count, not by body).
+std::vector<double> Simulation::bodyWork(const std::vector<Index>* where) const {
+  std::vector<double> work(bodies.size(), 8.0);
+  for (const InteractionGroup& G : groups) {
+    if (G.bonded) continue;
+    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
+      bool any = false;
+      for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
+      work[where ? (*where)[G.pairs[p].i] : G.pairs[p].i] += any ? 3.5 + 8.5 : 3.5;
+    }
+  }
+  return work;
+}
+
+namespace {
+// Where each of nt threads' ranges of bodies begins: range t starts at the
+// first body with t / nt of the work before it. (Moving a boundary to where
+// fewer pairs cross it gains nothing in Morton order: on settle 10k, within
+// 600 bodies of the even split, 1454 to 1489 of 19 157 pairs cross.)
+std::vector<Index> placeSplit(const std::vector<double>& work, int nt) {
+  const std::size_t n = work.size();
+  double total = 0;
+  for (double w : work) total += w;
+  std::vector<Index> lo(std::size_t(nt) + 1, Index(n));
+  lo[0] = 0;
+  double before = 0; // the work of the bodies before k
+  std::size_t k = 0;
+  for (std::size_t t = 1; t < std::size_t(nt); ++t) {
+    const double target = total * double(t) / double(nt);
+    while (k < n && before < target) before += work[k++];
+    lo[t] = Index(k);
+  }
+  return lo;
+}
+} // namespace
+
 // Which bodies and pairs each thread owns (Partition): bodies by the cost
 // model, pairs by their first body (searched groups are sorted by i).
 void Simulation::splitWork(int nt) {
@@ -85,50 +124,7 @@ void Simulation::splitWork(int nt) {
   P.bodies = n;
   P.bodyLo.assign(std::size_t(nt) + 1, Index(n));
   P.bodyLo[0] = 0;
-  const auto byI = [](const PairRef& a, Index v) { return a.i < v; };
-  if (nt > 1) {
-    // Bodies are split so that each thread has about the same work in a step:
-    // its bodies' motion, its pairs and its touching contacts, in the costs
-    // measured on the settle benchmark (8 ns a body, 3.5 a pair, 8.5 a
-    // contact). Searched groups are sorted by i, so the work before body k is
-    // a few binary searches and a running count of live contacts.
-    std::vector<std::vector<std::size_t>> livePrefix(groups.size());
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      const InteractionGroup& G = groups[g];
-      if (G.bonded) continue;
-      std::vector<std::size_t>& lp = livePrefix[g];
-      lp.assign(G.pairs.size() + 1, 0);
-      for (std::size_t p = 0; p < G.pairs.size(); ++p) {
-        bool any = false;
-        for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
-        lp[p + 1] = lp[p] + (any ? 1 : 0);
-      }
-    }
-    const auto workBefore = [&](Index k) {
-      double w = 8.0 * double(k);
-      for (std::size_t g = 0; g < groups.size(); ++g) {
-        const InteractionGroup& G = groups[g];
-        if (G.bonded) continue;
-        const std::size_t p =
-            std::size_t(std::lower_bound(G.pairs.begin(), G.pairs.end(), k, byI) - G.pairs.begin());
-        w += 3.5 * double(p) + 8.5 * double(livePrefix[g][p]);
-      }
-      return w;
-    };
-    const double total = workBefore(Index(n));
-    for (int t = 1; t < nt; ++t) {
-      const double target = total * double(t) / double(nt);
-      Index a = P.bodyLo[std::size_t(t) - 1], b = Index(n);
-      while (a < b) { // first k with workBefore(k) >= target
-        const Index mid = a + (b - a) / 2;
-        if (workBefore(mid) < target)
-          a = mid + 1;
-        else
-          b = mid;
-      }
-      P.bodyLo[std::size_t(t)] = a;
-    }
-  }
+  if (nt > 1) P.bodyLo = placeSplit(bodyWork(nullptr), nt);
   setPairRanges();
 }
 
@@ -172,30 +168,7 @@ bool Simulation::groupInOrder(std::vector<Index>& order) {
   if (stale) return false;
   std::vector<Index> where(n);
   for (std::size_t k = 0; k < n; ++k) where[order[k]] = Index(k);
-  // The work model of splitWork, per body in the new order.
-  std::vector<double> work(n + 1, 8.0);
-  work[n] = 0;
-  for (const InteractionGroup& G : groups) {
-    if (G.bonded) continue;
-    for (std::size_t p = 0; p < G.pairs.size(); ++p) {
-      bool any = false;
-      for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
-      work[where[G.pairs[p].i]] += any ? 3.5 + 8.5 : 3.5;
-    }
-  }
-  double total = 0;
-  for (std::size_t k = 0; k < n; ++k) total += work[k];
-  std::vector<Index> lo(std::size_t(nt) + 1, Index(n));
-  lo[0] = 0;
-  {
-    double before = 0; // work of the bodies before k
-    std::size_t k = 0;
-    for (int t = 1; t < nt; ++t) {
-      const double target = total * double(t) / double(nt);
-      while (k < n && before < target) before += work[k++];
-      lo[std::size_t(t)] = Index(k);
-    }
-  }
+  const std::vector<Index> lo = placeSplit(bodyWork(&where), nt);
   const auto ownerOf = [&](Index k) {
     return std::size_t(std::upper_bound(lo.begin(), lo.end(), k) - lo.begin()) - 1;
   };

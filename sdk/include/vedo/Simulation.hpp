@@ -212,6 +212,7 @@ private:
   void partitionWork(Split split = Split::Fresh);
   void splitWork(int nt);
   void setPairRanges();
+  std::vector<double> bodyWork(const std::vector<Index>* where) const;
   bool groupInOrder(std::vector<Index>& order);
   void markOuterBodies();
   void ensurePartition();
