@@ -32,10 +32,14 @@ inline Quat integrateRotation(const Quat& q, const Vec3& w, Scalar dt) {
 }
 
 // World-frame angular acceleration from Euler's equations (principal inertia
-// in the body frame); the isotropic case short-cuts to T / I.
+// in the body frame); the isotropic case short-cuts to T / I. Isotropy is read
+// from the inverse, which the short cut needs anyway: a sphere's step then
+// never loads its inertia (a tenth of the motion's memory traffic), and a
+// body free to turn about some axes only (zeros in the inverse) takes the
+// body-frame path even when its moments are equal.
 inline Vec3 angularAcceleration(const Quat& q, const Vec3& w, const Vec3& torque,
                                 const Vec3& inertia, const Vec3& invInertia) {
-  if (inertia.x() == inertia.y() && inertia.y() == inertia.z())
+  if (invInertia.x() == invInertia.y() && invInertia.y() == invInertia.z())
     return invInertia.cwiseProduct(torque);
   const Vec3 wb = q.conjugate() * w;
   const Vec3 tb = q.conjugate() * torque;
