@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace {
 
@@ -26,6 +29,19 @@ const char* kUsage =
     "  --restart-frame K     restart from frame K of FILE instead of its last restart point\n"
     "environment: VEDO_PLUGIN_PATH (colon-separated folders), OMP_NUM_THREADS\n";
 
+// The kernel remakes its body, pair and history arrays at every neighbour
+// rebuild. glibc would map arrays above its threshold afresh and return freed
+// memory at the top of the heap to the system, so that every rebuild faults
+// its pages in again (on a virtual machine, 2x the rebuild time with every
+// such array mapped). Freed memory stays in the process instead; the peak is
+// the same, since the arrays of one rebuild are about the size of the last.
+void keepFreedMemory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's upper limit on 64-bit systems
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 int usage(const std::string& why) {
   std::fprintf(stderr, "vedo-sim: %s\n%s", why.c_str(), kUsage);
   return vedo::host::kExitUsage;
@@ -35,6 +51,7 @@ int usage(const std::string& why) {
 
 int main(int argc, char** argv) {
   using namespace vedo::host;
+  keepFreedMemory();
   Options o;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return usage("no command given");
