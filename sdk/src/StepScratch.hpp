@@ -11,6 +11,16 @@
 
 namespace vedo {
 
+// The contact phase's own loop starts a page of code: after an unrelated edit
+// moved it within its page, the kernel's part of the contact phase (history
+// walk, impact sums; detectors and solvers excluded) took 0.086 s instead of
+// 0.070 s on settle 10k, 1 thread, for bit-identical runs.
+#if defined(__GNUC__)
+#define VEDO_PAGE_ALIGNED __attribute__((aligned(4096)))
+#else
+#define VEDO_PAGE_ALIGNED
+#endif
+
 using StepClock = std::chrono::steady_clock;
 inline double secondsSince(StepClock::time_point t0) {
   return std::chrono::duration<double>(StepClock::now() - t0).count();

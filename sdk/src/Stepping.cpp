@@ -405,7 +405,8 @@ void Simulation::moveBodies(Half half) {
   timers_.motion += secondsSince(t0);
 }
 
-void Simulation::contactPhase(int tid, std::uint64_t step, Scalar t, bool capture) {
+VEDO_PAGE_ALIGNED void Simulation::contactPhase(int tid, std::uint64_t step, Scalar t,
+                                                bool capture) {
   const Partition& P = *part_;
   ThreadScratch& S = *scratch_[std::size_t(tid)];
   S.totals.assign(groups.size(), SolveTotals{});
