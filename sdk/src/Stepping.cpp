@@ -36,8 +36,6 @@ namespace {
 // the detector writing them and the solver reading them.
 constexpr std::size_t kChunk = 256;
 
-// A detector must write its records in pair order (ContactDetector::detect);
-// the history bookkeeping relies on it.
 // Waits until `done` reaches `count`, spinning briefly, then yielding: with
 // more threads than free CPUs the thread it waits for needs the CPU.
 void awaitCount(const std::atomic<std::uint64_t>& done, std::uint64_t count) {
@@ -52,6 +50,8 @@ void awaitCount(const std::atomic<std::uint64_t>& done, std::uint64_t count) {
   }
 }
 
+// A detector must write its records in pair order (ContactDetector::detect);
+// the history bookkeeping relies on it.
 [[noreturn]] __attribute__((noinline, cold)) void detectorOutOfOrder(const InteractionGroup& G) {
   throw SimulationFault("the contact detector of interaction group '" + G.name +
                         "' wrote its contact records out of pair order (or twice for one pair); "
@@ -175,16 +175,14 @@ bool Simulation::groupInOrder(std::vector<Index>& order) {
   std::vector<std::uint8_t> outer(n, 0);
   for (const InteractionGroup& G : groups) {
     const std::size_t np = G.pairs.size();
-    for (std::size_t t = 0; t < std::size_t(nt); ++t) {
-      // Searched pairs belong to their first body's thread, bonds by count.
-      const std::size_t p0 = G.bonded ? np * t / std::size_t(nt) : 0;
-      const std::size_t p1 = G.bonded ? np * (t + 1) / std::size_t(nt) : (t == 0 ? np : 0);
-      for (std::size_t p = p0; p < p1; ++p) {
-        const Index i = where[G.pairs[p].i], j = where[G.pairs[p].j];
-        const std::size_t owner = G.bonded ? t : ownerOf(i);
-        if (ownerOf(i) != owner) outer[i] = 1;
-        if (ownerOf(j) != owner) outer[j] = 1;
-      }
+    std::size_t bondThread = 0; // bonds are shared out by count (setPairRanges)
+    for (std::size_t p = 0; p < np; ++p) {
+      while (G.bonded && p >= np * (bondThread + 1) / std::size_t(nt)) ++bondThread;
+      const Index i = where[G.pairs[p].i], j = where[G.pairs[p].j];
+      // A searched pair belongs to its first body's thread.
+      const std::size_t owner = G.bonded ? bondThread : ownerOf(i);
+      if (ownerOf(i) != owner) outer[i] = 1;
+      if (ownerOf(j) != owner) outer[j] = 1;
     }
   }
   std::vector<Index> grouped(n);
