@@ -33,8 +33,9 @@ const char* kUsage =
 // rebuild. glibc would map arrays above its threshold afresh and return freed
 // memory at the top of the heap to the system, so that every rebuild faults
 // its pages in again (on a virtual machine, 2x the rebuild time with every
-// such array mapped). Freed memory stays in the process instead; the peak is
-// the same, since the arrays of one rebuild are about the size of the last.
+// such array mapped). Freed memory stays in the process instead: the arrays
+// of one rebuild are about the size of the last, so the peak grows little
+// (settle 100k, 2 threads: 91 -> 97 MB).
 void keepFreedMemory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's upper limit on 64-bit systems

@@ -16,9 +16,9 @@
 // before the inner bodies move, awaited after, so a thread whose contacts took
 // longer does not hold up the others' inner motion). One full barrier per step
 // and no fork: at 10 000 bodies a step is 0.1 ms, and forking a team costs
-// several microseconds on a virtual machine. Moving a
-// cache line between this VM's two CPUs costs 50-230 ns (bench/latency), so
-// what one thread writes the other should read as little as possible.
+// several microseconds on a virtual machine. Moving a cache line between this
+// VM's two CPUs costs 50-230 ns (bench/latency), so what one thread writes the
+// other should read as little as possible.
 #include "StepScratch.hpp"
 
 #include "vedo/Error.hpp"
@@ -48,6 +48,18 @@ void awaitCount(const std::atomic<std::uint64_t>& done, std::uint64_t count) {
       std::this_thread::yield();
     }
   }
+}
+
+// The places lo .. hi - 1 with the inner ones (outer[k] == 0) first, each part
+// in its order, as from[k]: within a thread's range, its outer bodies go last.
+template <class From>
+void innerThenOuter(const std::vector<std::uint8_t>& outer, Index lo, Index hi, From from,
+                    Index* to) {
+  Index w = lo;
+  for (Index k = lo; k < hi; ++k)
+    if (!outer[k]) to[w++] = from(k);
+  for (Index k = lo; k < hi; ++k)
+    if (outer[k]) to[w++] = from(k);
 }
 
 // A detector must write its records in pair order (ContactDetector::detect);
@@ -186,13 +198,9 @@ bool Simulation::groupInOrder(std::vector<Index>& order) {
     }
   }
   std::vector<Index> grouped(n);
-  for (std::size_t t = 0; t < std::size_t(nt); ++t) {
-    Index w = lo[t];
-    for (Index k = lo[t]; k < lo[t + 1]; ++k)
-      if (!outer[k]) grouped[w++] = order[k];
-    for (Index k = lo[t]; k < lo[t + 1]; ++k)
-      if (outer[k]) grouped[w++] = order[k];
-  }
+  for (std::size_t t = 0; t < std::size_t(nt); ++t)
+    innerThenOuter(
+        outer, lo[t], lo[t + 1], [&](Index k) { return order[k]; }, grouped.data());
   order.swap(grouped);
   P.bodyLo = lo;
   return true;
@@ -289,11 +297,8 @@ bool Simulation::groupOuterBodies() {
   {
     const std::size_t t = std::size_t(omp_get_thread_num());
     const Index lo = P.bodyLo[t], hi = P.bodyLo[t + 1];
-    Index w = lo;
-    for (Index k = lo; k < hi; ++k)
-      if (!isOuter[k]) perm[w++] = k;
-    for (Index k = lo; k < hi; ++k)
-      if (isOuter[k]) perm[w++] = k;
+    innerThenOuter(
+        isOuter, lo, hi, [](Index k) { return k; }, perm.data());
     for (Index k = lo; k < hi; ++k) {
       where[perm[k]] = k;
       moved |= perm[k] != k;
