@@ -164,7 +164,9 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
                    : *std::min_element(bodies.radius.begin(), bodies.radius.end());
   broad_.wrap(bodies);
   bool grouped = false; // the outer bodies already go last (groupInOrder)
-  if (sort || (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0)) {
+  const bool resort =
+      sort || (sortEvery_ > 0 && broad_.rebuilds() % std::uint64_t(sortEvery_) == 0);
+  if (resort) {
     std::vector<Index> order = broad_.mortonOrder(bodies);
     // Not when leaving a checkpointed state: a restored run, which has no
     // pairs yet to predict from, must come to the same order.
@@ -237,6 +239,10 @@ void Simulation::refreshNeighbours(bool force, bool sort) {
     }
   }
   if (grouped) {
+    partitionWork(Split::SameBodies);
+  } else if (!resort && part_->nt > 1 && part_->bodies == bodies.size()) {
+    // Bodies stay where they are: so do the threads' ranges. Re-grouping the
+    // outer bodies would permute every array for the few whose role changed.
     partitionWork(Split::SameBodies);
   } else {
     partitionWork();

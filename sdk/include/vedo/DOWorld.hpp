@@ -31,7 +31,10 @@ struct SystemParameter {
   Scalar maxOverlapRatio = 0.5; // stop when overlap / radius exceeds this
   std::array<bool, 3> periodic{false, false, false};
   Vec3 boxLo = Vec3::Zero(), boxHi = Vec3::Zero(); // the periodic cell
-  int sortEvery = 1; // Morton re-sort every k-th neighbour rebuild (0: never)
+  // Morton re-sort every k-th neighbour rebuild (0: never). Between two sorts a
+  // body drifts at most k half-skins from its place in the order; LAMMPS and
+  // LIGGGHTS sort every 1000 steps, about 10 rebuilds of the settle benchmark.
+  int sortEvery = 10;
   // Zone of interest: bodies that leave the box are removed.
   bool zone = false;
   Vec3 zoneLo = Vec3::Zero(), zoneHi = Vec3::Zero();

@@ -238,7 +238,7 @@ private:
   std::uint64_t step_ = 0, nSteps_ = 0, outEvery_ = 1, seed_ = 1;
   Vec3 field_ = Vec3::Zero();
   Scalar maxOverlapRatio_ = 0.5;
-  int sortEvery_ = 1;
+  int sortEvery_ = 10;
   Scalar dissipated_ = 0, exchanged_ = 0;
   Scalar worstOverlap_ = 0;
   // Smallest bounding radius of any body (set at every neighbour refresh):
