@@ -52,15 +52,18 @@ struct alignas(128) Simulation::ThreadScratch {
   // This thread's seconds in each phase of the last fused loop (Stepping.cpp).
   double timeMotion = 0, timeContact = 0, timeWatch = 0;
   std::exception_ptr error;
-  // What this thread tells the others at the next barrier of the fused loop
-  // (written just before it, read just after it, so never while written).
-  bool stopX = false, stopY = false, movedY = false;
   bool movedInner = false; // one of this thread's inner bodies moved far: a rebuild is due
-  // How many contact phases this thread has finished in the current fused
-  // loop: the arrival half of a split barrier (Stepping.cpp). On a line of
-  // its own, since the others poll it while this thread works.
+  // What this thread tells the others in the fused loop (Stepping.cpp), on a
+  // line of its own that the others poll while this thread works: how many
+  // contact phases (the arrival half of a split barrier) and rounds of motion
+  // it has finished, and the flags that go with them, written before the
+  // counter's release store and read after the acquire load that sees it. One
+  // line, so that a wait costs the others one transfer between cores.
   alignas(128) std::atomic<std::uint64_t> contactsDone{0};
-  char padding[128 - sizeof(std::atomic<std::uint64_t>)];
+  std::atomic<std::uint64_t> motionDone{0};
+  bool stopX = false, stopY = false, movedY = false;
+  bool anyRemote = false; // remote is not empty: its owners must read it
+  char padding[128 - 2 * sizeof(std::atomic<std::uint64_t>) - 4 * sizeof(bool)];
 };
 
 // Thread t owns the bodies [bodyLo[t], bodyLo[t+1]) and, in each searched

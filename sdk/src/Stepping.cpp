@@ -545,11 +545,12 @@ void Simulation::applyRemote(int tid) {
   Vec3* T = bodies.t.data();
   // Queued impacts, applied by each owner in thread order.
   for (int o = 0; o < P.nt; ++o)
-    for (const auto& r : scratch_[std::size_t(o)]->remote)
-      if (r.k >= lo && r.k < hi) {
-        F[r.k] += r.f;
-        T[r.k] += r.t;
-      }
+    if (scratch_[std::size_t(o)]->anyRemote)
+      for (const auto& r : scratch_[std::size_t(o)]->remote)
+        if (r.k >= lo && r.k < hi) {
+          F[r.k] += r.f;
+          T[r.k] += r.t;
+        }
 }
 
 void Simulation::finishImpacts(int nt, bool capture, std::uint64_t step) {
@@ -605,6 +606,7 @@ void Simulation::computeImpacts() {
     {
       const int tid = omp_get_thread_num();
       contactPhase(tid, step_, t_, capture);
+      scratch_[std::size_t(tid)]->anyRemote = !scratch_[std::size_t(tid)]->remote.empty();
 #pragma omp barrier
       applyRemote(tid);
     }
@@ -680,6 +682,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
   for (auto& s : scratch_) {
     s->exchanged = 0;
     s->contactsDone.store(0, std::memory_order_relaxed); // the fork orders this before any use
+    s->motionDone.store(0, std::memory_order_relaxed);
   }
 #pragma omp parallel num_threads(nt)
   {
@@ -754,7 +757,11 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
         tContact += std::chrono::duration<double>(tf - tm).count();
         tm = tf;
       }
-#pragma omp barrier
+      // A barrier: every thread's bodies have moved (and the master has taken
+      // the totals) before anyone reads positions again.
+      S.motionDone.store(r + 1, std::memory_order_release);
+      for (int o = 0; o < nt; ++o)
+        if (o != tid) awaitCount(scratch_[std::size_t(o)]->motionDone, r + 1);
       bool moved = false;
       bool stop = false;
       for (int o = 0; o < nt; ++o) {
@@ -775,6 +782,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
       contactPhase(tid, s, t, captureContacts_ && isOutputStepAt(s));
       pending = true;
       S.stopX = bool(S.error) || S.worst > maxOverlapRatio_;
+      S.anyRemote = !S.remote.empty();
       S.contactsDone.store(++phases, std::memory_order_release); // the arrival half
       tContact += secondsSince(tm);
     }
