@@ -14,7 +14,7 @@ function(vedo_test_exe name)
   catch_discover_tests(test-${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
 
-vedo_test_exe(unit)
+vedo_test_exe(unit OpenMP::OpenMP_CXX)
 vedo_test_exe(host)
 vedo_test_exe(scenario OpenMP::OpenMP_CXX)
 

@@ -1,5 +1,6 @@
 #include "vedo/BroadPhase.hpp"
 
+#include "CountingSort.hpp"
 #include "vedo/Error.hpp"
 #include "vedo/InteractionGroup.hpp"
 #include "vedo/Simulation.hpp"
@@ -68,27 +69,6 @@ bool BroadPhase::movedWithin(const BodyStore& b, Index lo, Index hi) const {
 }
 
 namespace {
-// Appends the pairs of lists 0 .. nLists-1 (list(k)) to out, ordered by first
-// body, and empties the lists: a counting sort, so pairs of one first body
-// keep their order (the lists taken in turn). n: bodies; count: scratch.
-template <class List>
-void appendByFirst(std::vector<PairRef>& out, std::size_t nLists, List list, std::size_t n,
-                   std::vector<std::size_t>& count) {
-  const std::size_t base = out.size();
-  count.assign(n + 1, 0);
-  std::size_t total = 0;
-  for (std::size_t l = 0; l < nLists; ++l) {
-    total += list(l).size();
-    for (const PairRef& q : list(l)) ++count[q.i + 1];
-  }
-  for (std::size_t k = 0; k < n; ++k) count[k + 1] += count[k];
-  out.resize(base + total);
-  for (std::size_t l = 0; l < nLists; ++l) {
-    for (const PairRef& q : list(l)) out[base + count[q.i]++] = q;
-    list(l).clear();
-  }
-}
-
 std::uint64_t spread(std::uint64_t v) { // 21 bits -> every third bit
   v &= 0x1fffff;
   v = (v | v << 32) & 0x1f00000000ffffull;
@@ -258,13 +238,27 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       }
   };
   // The same, ordered by first body (a pair found from its second body comes
-  // out reversed, see emit): a counting sort that costs about the copy.
+  // out reversed, see emit), pairs of one first body in the lists' order: a
+  // counting sort, each thread counting and placing its own list.
   auto joinByFirst = [&]() {
-    for (std::size_t g = 0; g < ng; ++g)
-      appendByFirst(
-          groups[g].pairs, std::size_t(nt),
-          [&](std::size_t t) -> std::vector<PairRef>& { return found_[t * ng + g].pairs; }, n,
-          firstCount_);
+    for (std::size_t g = 0; g < ng; ++g) {
+      std::size_t total = 0;
+      for (std::size_t t = 0; t < std::size_t(nt); ++t) total += found_[t * ng + g].pairs.size();
+      if (total == 0) continue;
+      std::vector<PairRef>& out = groups[g].pairs;
+      const std::size_t base = out.size();
+      out.resize(base + total);
+      PairRef* to = out.data() + base;
+      stableCountingSort(
+          nt,
+          [&](std::size_t t) {
+            const std::vector<PairRef>& l = found_[t * ng + g].pairs;
+            return std::make_pair(l.data(), l.data() + l.size());
+          },
+          n, [](const PairRef& q) { return std::size_t(q.i); },
+          [to](std::size_t at, const PairRef& q) { to[at] = q; }, sortStart_, sortCount_);
+      for (std::size_t t = 0; t < std::size_t(nt); ++t) found_[t * ng + g].pairs.clear();
+    }
   };
   auto emit = [&](Index i, Index j, std::uint32_t image) {
     const int code = groupOf(b.shape[i], b.shape[j], b.group[i], b.group[j]);
@@ -325,22 +319,27 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       cell[d] = s_.periodic[d] ? (hi[d] - lo[d]) / Scalar(dims[d])
                                : std::max(cut, (hi[d] - lo[d]) / Scalar(dims[d]) * (1 + 1e-12));
     const std::size_t ncell = std::size_t(dims[0] * dims[1] * dims[2]);
-    cellStart_.assign(ncell + 1, 0);
-    cellOf_.resize(small_.size());
-    for (std::size_t s = 0; s < small_.size(); ++s) {
+    const std::size_t ns = small_.size();
+    cellOf_.resize(ns);
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
+    for (std::size_t s = 0; s < ns; ++s) {
       const Vec3& x = b.x[small_[s]];
       std::int64_t c[3];
       for (int d = 0; d < 3; ++d)
         c[d] = std::clamp<std::int64_t>(std::int64_t((x[d] - lo[d]) / cell[d]), 0, dims[d] - 1);
       cellOf_[s] = std::size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
-      ++cellStart_[cellOf_[s] + 1];
     }
-    for (std::size_t c = 0; c < ncell; ++c) cellStart_[c + 1] += cellStart_[c];
-    cellBodies_.resize(small_.size());
-    {
-      std::vector<std::size_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-      for (std::size_t s = 0; s < small_.size(); ++s) cellBodies_[fill[cellOf_[s]]++] = small_[s];
-    }
+    // Each cell's bodies in index order (the search relies on it).
+    cellBodies_.resize(ns);
+    const Index* smallAt = small_.data();
+    stableCountingSort(
+        nt,
+        [&](std::size_t t) {
+          return std::make_pair(smallAt + ns * t / std::size_t(nt),
+                                smallAt + ns * (t + 1) / std::size_t(nt));
+        },
+        ncell, [&](const Index& k) { return cellOf_[std::size_t(&k - smallAt)]; },
+        [&](std::size_t at, Index k) { cellBodies_[at] = k; }, cellStart_, sortCount_);
     // Half stencil: the cell itself (j after i) and 13 forward neighbours.
     static const int stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
                                        {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
@@ -458,8 +457,12 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     if (g.bonded || std::is_sorted(g.pairs.begin(), g.pairs.end(), byI)) continue;
     std::vector<PairRef> all;
     all.swap(g.pairs);
-    appendByFirst(
-        g.pairs, 1, [&](std::size_t) -> std::vector<PairRef>& { return all; }, n, firstCount_);
+    g.pairs.resize(all.size());
+    PairRef* to = g.pairs.data();
+    stableCountingSort(
+        1, [&](std::size_t) { return std::make_pair(all.data(), all.data() + all.size()); }, n,
+        [](const PairRef& q) { return std::size_t(q.i); },
+        [to](std::size_t at, const PairRef& q) { to[at] = q; }, sortStart_, sortCount_);
   }
   keepReference(b);
   ++rebuilds_;

@@ -83,8 +83,10 @@ private:
   struct alignas(128) FoundPairs { // one thread's pairs of one group in a build
     std::vector<PairRef> pairs;
   };
-  std::vector<FoundPairs> found_;       // [thread * groups + group]
-  std::vector<std::size_t> firstCount_; // counting sort of the found pairs by first body
+  std::vector<FoundPairs> found_; // [thread * groups + group]
+  // Scratch of the counting sorts by cell and by first body.
+  std::vector<std::size_t> sortStart_;
+  std::vector<std::vector<std::size_t>> sortCount_;
 };
 
 } // namespace vedo
