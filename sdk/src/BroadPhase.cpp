@@ -329,16 +329,14 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         c[d] = std::clamp<std::int64_t>(std::int64_t((x[d] - lo[d]) / cell[d]), 0, dims[d] - 1);
       cellOf_[s] = std::size_t((c[2] * dims[1] + c[1]) * dims[0] + c[0]);
     }
-    // Each cell's bodies in index order (the search relies on it).
+    // Each cell's bodies in index order (the search relies on it). By one
+    // thread: with about one body per cell, sharing out the counts of every
+    // cell cost more than it saved (settle 10k: 0.0018 against 0.0014 s).
     cellBodies_.resize(ns);
     const Index* smallAt = small_.data();
     stableCountingSort(
-        nt,
-        [&](std::size_t t) {
-          return std::make_pair(smallAt + ns * t / std::size_t(nt),
-                                smallAt + ns * (t + 1) / std::size_t(nt));
-        },
-        ncell, [&](const Index& k) { return cellOf_[std::size_t(&k - smallAt)]; },
+        1, [&](std::size_t) { return std::make_pair(smallAt, smallAt + ns); }, ncell,
+        [&](const Index& k) { return cellOf_[std::size_t(&k - smallAt)]; },
         [&](std::size_t at, Index k) { cellBodies_[at] = k; }, cellStart_, sortCount_);
     // Half stencil: the cell itself (j after i) and 13 forward neighbours.
     static const int stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
