@@ -1,5 +1,6 @@
 // The result file: layout, values in body-id order after re-sorting, the
 // XDMF sidecar, and that a killed or failing run leaves a readable file.
+#include "output/OrderedDriver.hpp"
 #include "output/ResultWriter.hpp"
 
 #include "vedo/Simulation.hpp"
@@ -559,6 +560,74 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
   }
   CHECK(opened >= 3);
   CHECK_FALSE(fs::exists(dir / "kill5.h5.partial"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("result file: a kill at any metadata write of a flush keeps every earlier frame",
+          "[output]") {
+  // The driver's hook ends the child at write k of flush c (OrderedDriver.hpp):
+  // every place a kill can land inside a flush, early and around the flush
+  // where the chunk B-trees' roots split (one chunk a frame: the 129th).
+  const fs::path dir = tempDir("killat");
+  const std::size_t n = 5;
+  std::vector<BodyId> ids(n);
+  std::iota(ids.begin(), ids.end(), 1);
+  int runs = 0;
+  for (int c : {3, 4, 128, 129, 130, 131, 132, 200}) {
+    for (std::size_t k = 0;; ++k) {
+      const std::string path =
+          (dir / ("k" + std::to_string(c) + "-" + std::to_string(k) + ".h5")).string();
+      const pid_t child = ::fork();
+      REQUIRE(child >= 0);
+      if (child == 0) {
+        int flush = 0;
+        vedo::host::h5::setOrderedWriteHook([&](std::size_t index) {
+          if (index == 0) ++flush;
+          if (flush == c && index == k) ::_exit(0);
+        });
+        try {
+          vedo::Simulation sim;
+          fill(sim, ids);
+          ResultWriter out(path, sim, "");
+          for (int f = 0; f < c + 2; ++f) {
+            setFrame(sim, f);
+            out.write(sim);
+          }
+        } catch (...) {
+          ::_exit(4);
+        }
+        ::_exit(3); // flush c has fewer than k + 1 writes
+      }
+      int status = 0;
+      ::waitpid(child, &status, 0);
+      REQUIRE(WIFEXITED(status));
+      if (WEXITSTATUS(status) == 3) break;
+      REQUIRE(WEXITSTATUS(status) == 0);
+      ++runs;
+      INFO("killed at write " << k << " of flush " << c);
+      H5 f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+      REQUIRE(f.id >= 0);
+      // The sidecar names the frames whose flush was complete: all there.
+      const std::size_t named =
+          count(slurp(dir / ("k" + std::to_string(c) + "-" + std::to_string(k) + ".xmf")),
+                "GridType=\"Uniform\"");
+      const hsize_t t = dimsOf(f.id, "/frames/position").at(0);
+      CHECK(t >= named);
+      CHECK(t <= named + 1);
+      const auto x = doubles(f.id, "/frames/position");
+      const auto time = doubles(f.id, "/series/time");
+      REQUIRE(x.size() == t * n * 3);
+      REQUIRE(time.size() >= named);
+      bool intact = true;
+      for (std::size_t fr = 0; fr < named; ++fr)
+        for (std::size_t r = 0; r < n; ++r) {
+          const std::size_t o = (fr * n + r) * 3;
+          intact = intact && Vec3(x[o], x[o + 1], x[o + 2]) == posOf(BodyId(r + 1), int(fr));
+        }
+      CHECK(intact);
+    }
+  }
+  CHECK(runs >= 16);
   fs::remove_all(dir);
 }
 

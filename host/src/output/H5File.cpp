@@ -1,5 +1,7 @@
 #include "output/H5File.hpp"
 
+#include "output/OrderedDriver.hpp"
+
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -376,10 +378,17 @@ void holdMetadataUntilFlush(hid_t file) {
 File File::create(const std::string& path) {
   quiet();
   Id fapl = fileAccess();
+  // Metadata in an order that a killed process leaves readable (OrderedDriver.hpp).
+  check(H5Pset_driver(fapl.get(), orderedDriver(), nullptr), "H5Pset_driver");
+  Id fcpl(check(H5Pcreate(H5P_FILE_CREATE), "H5Pcreate"), H5Pclose);
+  // Chunk B-trees of 128 entries a node (HDF5's default 64): two levels hold
+  // 16 384 chunks of a dataset. Past two, a node can lie below its parent,
+  // and the driver's order by address no longer writes parents first.
+  check(H5Pset_istore_k(fcpl.get(), 64), "H5Pset_istore_k");
   // Default (oldest) format bounds: a file that was not closed cleanly then
   // opens without h5clear, unlike the 1.10 superblock with status flags.
   File f(
-      Id(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "creating " + path),
+      Id(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), "creating " + path),
          H5Fclose),
       path);
   holdMetadataUntilFlush(f.id());
