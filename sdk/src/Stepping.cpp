@@ -90,7 +90,10 @@ void Simulation::initialize() {
 
 // Per body, in the order given by `where` (old index -> new; null: as they
 // are), its work in a step by the cost model measured on the settle
-// benchmark: 8 ns a body, 3.5 a pair, 8.5 a touching contact, counted at the
+// benchmark: 8 ns a body, 3.5 a pair, 25 more a touching contact (each
+// thread's contact time per step against its pairs and contacts, two threads;
+// with the 8.5 used before, the thread holding the settled bottom layers had
+// 43 % more contact time than the other by the end of the run), counted at the
 // pair's first body (bonds are shared out by count, not by body).
 std::vector<double> Simulation::bodyWork(const std::vector<Index>* where) const {
   std::vector<double> work(bodies.size(), 8.0);
@@ -99,7 +102,7 @@ std::vector<double> Simulation::bodyWork(const std::vector<Index>* where) const 
     for (std::size_t p = 0; p < G.pairs.size(); ++p) {
       bool any = false;
       for (unsigned m = 0; m < G.maxPoints; ++m) any = any || G.live[p * G.maxPoints + m];
-      work[where ? (*where)[G.pairs[p].i] : G.pairs[p].i] += any ? 3.5 + 8.5 : 3.5;
+      work[where ? (*where)[G.pairs[p].i] : G.pairs[p].i] += any ? 3.5 + 25.0 : 3.5;
     }
   }
   return work;
@@ -127,6 +130,33 @@ std::vector<Index> placeSplit(const std::vector<double>& work, int nt) {
 }
 } // namespace
 
+// The split by bodyWork, then once more with what sharing costs under that
+// split: a pair whose second body another thread owns costs its owner 7 ns
+// more (that body's lines come from the other core), and a body another
+// thread reads costs its owner 12 ns more (18 ns to move instead of 8, its
+// lines must be taken back, and its queued impacts to add). Settle 10k, two
+// threads: the thread owning most crossing pairs spent 0.021 s more on
+// contacts than the other. Counts only, no timings: the split is a function
+// of the state, so the same in every run.
+std::vector<Index> Simulation::balancedSplit(const std::vector<Index>* where, int nt) const {
+  std::vector<double> work = bodyWork(where);
+  const std::vector<Index> lo = placeSplit(work, nt);
+  const auto ownerOf = [&](Index k) { return std::upper_bound(lo.begin(), lo.end(), k); };
+  std::vector<std::uint8_t> read(work.size(), 0);
+  for (const InteractionGroup& G : groups) {
+    if (G.bonded) continue; // shared out by count (setPairRanges)
+    for (const PairRef& q : G.pairs) {
+      const Index i = where ? (*where)[q.i] : q.i, j = where ? (*where)[q.j] : q.j;
+      if (ownerOf(i) == ownerOf(j)) continue;
+      work[i] += 7.0;
+      read[j] = 1;
+    }
+  }
+  for (std::size_t k = 0; k < work.size(); ++k)
+    if (read[k]) work[k] += 12.0;
+  return placeSplit(work, nt);
+}
+
 // Which bodies and pairs each thread owns (Partition): bodies by the cost
 // model, pairs by their first body (searched groups are sorted by i).
 void Simulation::splitWork(int nt) {
@@ -136,7 +166,7 @@ void Simulation::splitWork(int nt) {
   P.bodies = n;
   P.bodyLo.assign(std::size_t(nt) + 1, Index(n));
   P.bodyLo[0] = 0;
-  if (nt > 1) P.bodyLo = placeSplit(bodyWork(nullptr), nt);
+  if (nt > 1) P.bodyLo = balancedSplit(nullptr, nt);
   setPairRanges();
 }
 
@@ -180,7 +210,7 @@ bool Simulation::groupInOrder(std::vector<Index>& order) {
   if (stale) return false;
   std::vector<Index> where(n);
   for (std::size_t k = 0; k < n; ++k) where[order[k]] = Index(k);
-  const std::vector<Index> lo = placeSplit(bodyWork(&where), nt);
+  const std::vector<Index> lo = balancedSplit(&where, nt);
   const auto ownerOf = [&](Index k) {
     return std::size_t(std::upper_bound(lo.begin(), lo.end(), k) - lo.begin()) - 1;
   };

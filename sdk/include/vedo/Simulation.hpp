@@ -213,6 +213,7 @@ private:
   void splitWork(int nt);
   void setPairRanges();
   std::vector<double> bodyWork(const std::vector<Index>* where) const;
+  std::vector<Index> balancedSplit(const std::vector<Index>* where, int nt) const;
   bool groupInOrder(std::vector<Index>& order);
   void markOuterBodies();
   void ensurePartition();
