@@ -9,30 +9,26 @@
 namespace vedo::colloids {
 
 namespace {
-ParamSpec positive(ParamSpec s) {
-  s.minExclusive = true;
-  return s;
-}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 } // namespace
 
 ParamSpecs DlvoJkr::specs() {
   return {
-      positive(requiredScalar("hamaker", "J", 0, 1e-15,
-                              "Hamaker constant A of particle-medium-particle")),
+      exclusiveMin(requiredScalar("hamaker", "J", 0, 1e-15,
+                                  "Hamaker constant A of particle-medium-particle")),
       requiredScalar("zeta_potential", "V", -1, 1,
                      "surface (zeta) potential psi of both particles"),
-      positive(requiredScalar("ionic_strength", "mol/L", 0, 10,
-                              "ionic strength I of the 1:1 electrolyte")),
-      positive(scalarParam("temperature", "K", 298.15, 0, 1e4, "temperature T (Debye length)")),
-      positive(scalarParam("relative_permittivity", "-", 78.5, 0, 1e4,
-                           "relative permittivity of the medium (water at 25 C: 78.5)")),
-      positive(
+      exclusiveMin(requiredScalar("ionic_strength", "mol/L", 0, 10,
+                                  "ionic strength I of the 1:1 electrolyte")),
+      exclusiveMin(scalarParam("temperature", "K", 298.15, 0, 1e4, "temperature T (Debye length)")),
+      exclusiveMin(scalarParam("relative_permittivity", "-", 78.5, 0, 1e4,
+                               "relative permittivity of the medium (water at 25 C: 78.5)")),
+      exclusiveMin(
           requiredScalar("youngs_modulus", "Pa", 0, kInf, "Young's modulus E of the particles")),
       requiredScalar("poisson_ratio", "-", -1, 0.5, "Poisson's ratio nu of the particles"),
-      positive(requiredScalar("work_of_adhesion", "J/m^2", 0, 1e3, "JKR work of adhesion W")),
-      positive(scalarParam("cutoff_gap", "m", 4e-9, 0, 1e-6,
-                           "gap h_c below which the JKR bridge replaces DLVO")),
+      exclusiveMin(requiredScalar("work_of_adhesion", "J/m^2", 0, 1e3, "JKR work of adhesion W")),
+      exclusiveMin(scalarParam("cutoff_gap", "m", 4e-9, 0, 1e-6,
+                               "gap h_c below which the JKR bridge replaces DLVO")),
       scalarParam("range", "m", 0, 0, 1e-3,
                   "influence range (largest gap with a force); 0: 6 Debye lengths"),
       scalarParam("damping", "-", 0, 0, 10,

@@ -36,11 +36,6 @@ void gather(const Simulation& sim, std::uint32_t group, std::vector<Vec3>& x,
     }
 }
 
-ParamSpec positive(ParamSpec s) {
-  s.minExclusive = true;
-  return s;
-}
-
 class Sediment final : public Measurement {
 public:
   explicit Sediment(const Params& p)
@@ -161,9 +156,9 @@ void registerMeasurements(Registrar& r) {
        vectorParam("wall_point", "m", Vec3::Zero(), "a point on the wall the sediment forms on"),
        vectorParam("direction", "-", Vec3(-1, 0, 0),
                    "settling direction, into the wall (in the plane; need not be unit)"),
-       positive(scalarParam("link_gap", "m", 6e-8, 0, 1e-3,
-                            "largest surface gap of a sediment link (default: the DLVO range "
-                            "of the scenarios, so a link carries a force)")),
+       exclusiveMin(scalarParam("link_gap", "m", 6e-8, 0, 1e-3,
+                                "largest surface gap of a sediment link (default: the DLVO range "
+                                "of the scenarios, so a link carries a force)")),
        textParam("plane", "xy", {"xy", "xz", "yz"},
                  "the plane of the (2D) packing, for disc areas and the width")}));
   r.addMeasurement(makeFactory<ClusterStats, Measurement>(
@@ -172,9 +167,9 @@ void registerMeasurements(Registrar& r) {
       "number, largest cluster, clusters of 2 or more, chain fraction (spheres with <= 2 "
       "contacts among those in clusters of 3 or more; NaN without such clusters)",
       {requiredText("group", "the group measured"),
-       positive(scalarParam("contact_gap", "m", 4e-9, 0, 1e-3,
-                            "largest surface gap counted as a contact (default: the JKR "
-                            "cut-off gap, inside which particles are bonded)"))}));
+       exclusiveMin(scalarParam("contact_gap", "m", 4e-9, 0, 1e-3,
+                                "largest surface gap counted as a contact (default: the JKR "
+                                "cut-off gap, inside which particles are bonded)"))}));
 }
 
 } // namespace vedo::colloids

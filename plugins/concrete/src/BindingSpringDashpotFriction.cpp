@@ -1,22 +1,15 @@
 #include "BindingSpringDashpotFriction.hpp"
 #include "SpringDashpot.hpp"
-#include "vedo/Error.hpp"
+#include "vedo/LinearDamping.hpp"
 
 namespace vedo::concrete {
 
-namespace {
-ParamSpec positive(ParamSpec s) {
-  s.minExclusive = true;
-  return s;
-}
-} // namespace
-
 ParamSpecs BindingSpringDashpotFriction::specs() {
   return {
-      positive(requiredScalar("kn", "N/m", 0, kInf, "normal spring stiffness")),
-      positive(scalarParam("restitution", "-", 1.0, 0, 1,
-                           "normal restitution e of an unbound impact; sets the normal damping "
-                           "(give this or damping_ratio)")),
+      exclusiveMin(requiredScalar("kn", "N/m", 0, kInf, "normal spring stiffness")),
+      exclusiveMin(scalarParam("restitution", "-", 1.0, 0, 1,
+                               "normal restitution e of an unbound impact; sets the normal damping "
+                               "(give this or damping_ratio)")),
       scalarParam("damping_ratio", "-", 0.0, 0, kInf,
                   "normal damping ratio zeta (give this or restitution)"),
       scalarParam("kt", "N/m", 0.0, 0, kInf, "tangential spring stiffness; 0 = 2/7 kn"),
@@ -34,12 +27,9 @@ ParamSpecs BindingSpringDashpotFriction::specs() {
 BindingSpringDashpotFriction::BindingSpringDashpotFriction(const Params& p)
     : kn_(p.scalar("kn")), kt_(p.scalar("kt")), zetaN_(0), zetaT_(0), mu_(p.scalar("friction")),
       fb_(p.scalar("binding_force")), capture_(p.scalar("capture_distance")), cn_(0), ct_(0) {
-  if (p.given("restitution") && p.given("damping_ratio"))
-    throw InputError(p.loc("damping_ratio"),
-                     "give either 'restitution' or 'damping_ratio', not both");
-  zetaN_ = p.given("damping_ratio") ? p.scalar("damping_ratio")
-                                    : dampingRatioFromRestitution(p.scalar("restitution"));
-  zetaT_ = p.given("tangential_damping_ratio") ? p.scalar("tangential_damping_ratio") : zetaN_;
+  const DampingRatios z = dampingRatios(p);
+  zetaN_ = z.normal;
+  zetaT_ = z.tangential;
   if (kt_ == 0) kt_ = 2.0 / 7.0 * kn_;
   cn_ = 2 * zetaN_ * std::sqrt(kn_);
   ct_ = 2 * zetaT_ * std::sqrt(kt_);

@@ -21,11 +21,6 @@ std::string trim(const std::string& s) {
   return s.substr(a, s.find_last_not_of(" \t") - a + 1);
 }
 
-ParamSpec positive(ParamSpec s) {
-  s.minExclusive = true;
-  return s;
-}
-
 ParamSpec groupsParam() {
   return textParam("groups", "aggregate,mortar", {},
                    "comma-separated groups that make up the concrete");
@@ -67,8 +62,8 @@ ParamSpecs VfunnelDischarge::specs() {
                       "height of the outlet: a body whose centre is below it has left the funnel"),
           scalarParam("gate_open_time", "s", 0, 0, kInf,
                       "when the gate starts to open; the reported times count from it"),
-          positive(scalarParam("fraction", "-", 0.95, 0, 1,
-                               "discharged mass fraction whose time is the discharge time"))};
+          exclusiveMin(scalarParam("fraction", "-", 0.95, 0, 1,
+                                   "discharged mass fraction whose time is the discharge time"))};
 }
 
 VfunnelDischarge::VfunnelDischarge(const Params& p)
@@ -128,13 +123,14 @@ ParamSpecs LBox::specs() {
                   "x of the gate plane; the vertical part is behind it (x < gate_x)"),
       scalarParam("back_x", "m", -0.1, -kInf, kInf, "x of the back wall of the vertical part"),
       scalarParam("end_x", "m", 0.6, -kInf, kInf, "x of the end wall of the horizontal part"),
-      positive(scalarParam("width", "m", 0.2, 0, kInf, "inner width of the box, centred on y = 0")),
+      exclusiveMin(
+          scalarParam("width", "m", 0.2, 0, kInf, "inner width of the box, centred on y = 0")),
       scalarParam("floor_z", "m", 0, -kInf, kInf, "height of the floor"),
-      positive(scalarParam("cell", "m", 0.02, 0, kInf,
-                           "side of the columns over which the surface height is averaged")),
-      positive(scalarParam("end_length", "m", 0.1, 0, kInf,
-                           "H2 is measured over the last end_length before the end wall")),
-      positive(scalarParam("front_bin", "m", 0.01, 0, kInf, "bin length for the flow front")),
+      exclusiveMin(scalarParam("cell", "m", 0.02, 0, kInf,
+                               "side of the columns over which the surface height is averaged")),
+      exclusiveMin(scalarParam("end_length", "m", 0.1, 0, kInf,
+                               "H2 is measured over the last end_length before the end wall")),
+      exclusiveMin(scalarParam("front_bin", "m", 0.01, 0, kInf, "bin length for the flow front")),
       scalarParam("front_count", "-", 3, 1, 1e9,
                   "bodies a bin must hold to count as part of the flow"),
       scalarParam("passed_x", "m", 0.05, -kInf, kInf,

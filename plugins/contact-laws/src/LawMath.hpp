@@ -18,10 +18,4 @@ using vedo::contactVelocity; // from vedo/ContactMath.hpp
 
 using vedo::dampingRatioFromRestitution;
 
-// Same spec with an exclusive lower bound (stiffnesses, moduli).
-inline ParamSpec exclusiveMin(ParamSpec s) {
-  s.minExclusive = true;
-  return s;
-}
-
 } // namespace vedo::laws

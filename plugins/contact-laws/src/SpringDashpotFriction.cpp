@@ -1,6 +1,6 @@
 #include "SpringDashpotFriction.hpp"
 #include "LawMath.hpp"
-#include "vedo/Error.hpp"
+#include "vedo/LinearDamping.hpp"
 
 namespace vedo::laws {
 
@@ -29,12 +29,9 @@ SpringDashpotFriction::SpringDashpotFriction(const Params& p)
     : kn_(p.scalar("kn")), kt_(p.scalar("kt")), zetaN_(0), zetaT_(0), mu_(p.scalar("friction")),
       cn_(0), ct_(0), meanMass_(p.text("damping_mass") == "mean"),
       noTension_(p.text("no_tension") == "true") {
-  if (p.given("restitution") && p.given("damping_ratio"))
-    throw InputError(p.loc("damping_ratio"),
-                     "give either 'restitution' or 'damping_ratio', not both");
-  zetaN_ = p.given("damping_ratio") ? p.scalar("damping_ratio")
-                                    : dampingRatioFromRestitution(p.scalar("restitution"));
-  zetaT_ = p.given("tangential_damping_ratio") ? p.scalar("tangential_damping_ratio") : zetaN_;
+  const DampingRatios z = dampingRatios(p);
+  zetaN_ = z.normal;
+  zetaT_ = z.tangential;
   if (kt_ == 0) kt_ = 2.0 / 7.0 * kn_;
   cn_ = 2 * zetaN_ * std::sqrt(kn_);
   ct_ = 2 * zetaT_ * std::sqrt(kt_);

@@ -44,6 +44,11 @@ ParamSpec vectorParam(std::string name, std::string unit, Vec3 def, std::string 
 ParamSpec textParam(std::string name, std::string def, std::vector<std::string> choices,
                     std::string description);
 ParamSpec requiredText(std::string name, std::string description); // free text
+// The same spec with its minimum excluded (a stiffness, a radius: > 0).
+inline ParamSpec exclusiveMin(ParamSpec s) {
+  s.minExclusive = true;
+  return s;
+}
 
 using ParamSpecs = std::vector<ParamSpec>;
 
