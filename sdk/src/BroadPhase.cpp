@@ -237,9 +237,16 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         l.clear();
       }
   };
-  // The same, ordered by first body (a pair found from its second body comes
-  // out reversed, see emit), pairs of one first body in the lists' order: a
-  // counting sort, each thread counting and placing its own list.
+  // The pairs of `parts` lists (segment(t): a [first, last) pair of pointers)
+  // into `to`, ordered by first body, those of one first body in the lists'
+  // order: a counting sort, each part counted and placed by its own thread.
+  auto sortByFirst = [&](int parts, auto segment, PairRef* to) {
+    stableCountingSort(
+        parts, segment, n, [](const PairRef& q) { return std::size_t(q.i); },
+        [to](std::size_t at, const PairRef& q) { to[at] = q; }, sortStart_, sortCount_);
+  };
+  // The threads' lists joined by first body (a pair found from its second
+  // body comes out reversed, see emit).
   auto joinByFirst = [&]() {
     for (std::size_t g = 0; g < ng; ++g) {
       std::size_t total = 0;
@@ -248,15 +255,13 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       std::vector<PairRef>& out = groups[g].pairs;
       const std::size_t base = out.size();
       out.resize(base + total);
-      PairRef* to = out.data() + base;
-      stableCountingSort(
+      sortByFirst(
           nt,
           [&](std::size_t t) {
             const std::vector<PairRef>& l = found_[t * ng + g].pairs;
             return std::make_pair(l.data(), l.data() + l.size());
           },
-          n, [](const PairRef& q) { return std::size_t(q.i); },
-          [to](std::size_t at, const PairRef& q) { to[at] = q; }, sortStart_, sortCount_);
+          out.data() + base);
       for (std::size_t t = 0; t < std::size_t(nt); ++t) found_[t * ng + g].pairs.clear();
     }
   };
@@ -456,11 +461,9 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
     std::vector<PairRef> all;
     all.swap(g.pairs);
     g.pairs.resize(all.size());
-    PairRef* to = g.pairs.data();
-    stableCountingSort(
-        1, [&](std::size_t) { return std::make_pair(all.data(), all.data() + all.size()); }, n,
-        [](const PairRef& q) { return std::size_t(q.i); },
-        [to](std::size_t at, const PairRef& q) { to[at] = q; }, sortStart_, sortCount_);
+    sortByFirst(
+        1, [&](std::size_t) { return std::make_pair(all.data(), all.data() + all.size()); },
+        g.pairs.data());
   }
   keepReference(b);
   ++rebuilds_;
