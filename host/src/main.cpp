@@ -5,6 +5,7 @@
 #include "vedo/Error.hpp"
 
 #include <cstdio>
+#include <new>
 #include <cstring>
 #include <string>
 #if defined(__GLIBC__)
@@ -127,6 +128,12 @@ int main(int argc, char** argv) {
   } catch (const vedo::SimulationFault& e) {
     std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
     return kExitFault;
+  } catch (const std::bad_alloc&) {
+    // Every size read from an input is bounded before allocating; this is
+    // what is left: a scenario or file that is too large for this machine.
+    std::fprintf(stderr, "vedo-sim: error: out of memory (the scenario or file asks for more "
+                         "than this machine has)\n");
+    return kExitInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vedo-sim: error: %s\n", e.what());
     return kExitInput;

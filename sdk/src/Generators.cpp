@@ -50,9 +50,10 @@ namespace {
 // drawn by `draw` until one clears every body placed so far; `draw` returns
 // false for a candidate outside the region. A hash grid of cell 2 rmax + gap
 // keeps the clearance test local. Throws Error when the budget runs out.
+// Every centre lies within `span` of `origin` on each axis.
 template <class Draw>
-std::vector<Vec3> fill(const Vec3& origin, const std::vector<Scalar>& radii, std::uint64_t seed,
-                       Scalar minGap, const Draw& draw) {
+std::vector<Vec3> fill(const Vec3& origin, const Vec3& span, const std::vector<Scalar>& radii,
+                       std::uint64_t seed, Scalar minGap, const Draw& draw) {
   if (radii.empty()) return {};
   // Place the largest first: it is the hardest to fit.
   std::vector<std::size_t> order(radii.size());
@@ -61,6 +62,16 @@ std::vector<Vec3> fill(const Vec3& origin, const std::vector<Scalar>& radii, std
                    [&](std::size_t a, std::size_t b) { return radii[a] > radii[b]; });
   const Scalar rmax = radii[order.front()];
   const Scalar cell = 2 * rmax + minGap;
+  // Cell indices are 64-bit integers with neighbours at +-1: a region of more
+  // than 2^40 cells a side (1e19 m boxes did it) would overflow them, and
+  // could not be filled in any case.
+  constexpr Scalar kMaxCells = 1099511627776.0; // 2^40
+  for (int d = 0; d < 3; ++d)
+    if (!(std::isfinite(origin[d]) && span[d] >= 0 && span[d] / cell <= kMaxCells))
+      throw Error("random fill: the region is " + std::to_string(span[d]) + " m along " +
+                  std::string(1, "xyz"[d]) + ", more than 2^40 bodies of diameter " +
+                  std::to_string(cell) + " m side by side; allowed: a finite region of at " +
+                  "most 2^40 diameters a side");
   auto key = [&](const Vec3& p) {
     const std::int64_t ix = std::int64_t(std::floor((p.x() - origin.x()) / cell));
     const std::int64_t iy = std::int64_t(std::floor((p.y() - origin.y()) / cell));
@@ -124,7 +135,7 @@ std::vector<Vec3> randomFill(const Vec3& lo, const Vec3& hi, const std::vector<S
       if (hi[d] - lo[d] > 0 && hi[d] - r < lo[d] + r)
         throw Error("random fill: a body of radius " + std::to_string(r) +
                     " does not fit in the box");
-  return fill(lo, radii, seed, minGap, [&](Scalar r, std::uint64_t& state, Vec3& p) {
+  return fill(lo, hi - lo, radii, seed, minGap, [&](Scalar r, std::uint64_t& state, Vec3& p) {
     for (int d = 0; d < 3; ++d) {
       const bool flat = hi[d] - lo[d] <= 0;
       const Scalar a = flat ? lo[d] : lo[d] + r, b = flat ? lo[d] : hi[d] - r;
@@ -153,8 +164,8 @@ std::vector<Vec3> randomFillFrustum(const Frustum& f, const std::vector<Scalar>&
     if (2 * r > f.height || r / cosine > rmax)
       throw Error("random fill: a body of radius " + std::to_string(r) +
                   " does not fit in the cylinder or cone");
-  return fill(f.base - rmax * Vec3::Ones(), radii, seed, minGap,
-              [&](Scalar r, std::uint64_t& state, Vec3& p) {
+  return fill(f.base - rmax * Vec3::Ones(), Vec3::Constant(2 * rmax + f.height), radii, seed,
+              minGap, [&](Scalar r, std::uint64_t& state, Vec3& p) {
                 const Scalar z = r + (f.height - 2 * r) * uniform01(state);
                 const Scalar a = (2 * uniform01(state) - 1) * rmax;
                 const Scalar b = (2 * uniform01(state) - 1) * rmax;

@@ -153,3 +153,16 @@ TEST_CASE("ring of plates: n plates around the axis, facing it, edge to edge") {
   }
   CHECK_THROWS_AS(plateRing(c, axis, R, 0), Error);
 }
+
+// Issue 17, point 7: boxes of +-1e19 m overflowed the 64-bit cell keys
+// (UBSan, signed overflow at Generators.cpp:88); such a region is refused.
+TEST_CASE("random fill refuses a region too wide for its cell keys") {
+  const std::vector<Scalar> radii(3, 0.001);
+  CHECK_THROWS_WITH(randomFill(Vec3::Constant(-1e19), Vec3::Constant(1e19), radii, 1, 0),
+                    Catch::Contains("more than 2^40 bodies") && Catch::Contains("along x"));
+  CHECK_THROWS_WITH(randomFill(Vec3(0, 0, 0), Vec3(1, 1, 1e19), radii, 1, 0),
+                    Catch::Contains("along z"));
+  // Far from the origin but small: fine (the keys are relative to the box).
+  const auto p = randomFill(Vec3::Constant(1e12), Vec3::Constant(1e12 + 1), radii, 1, 0);
+  CHECK(p.size() == 3);
+}

@@ -13,15 +13,20 @@ constexpr hsize_t kRowsChunk = 1024;
 CheckpointWriter::CheckpointWriter(h5::Location& file, const Simulation& sim, std::uint64_t bodies,
                                    const h5::Compression& c, hsize_t chunkRows)
     : n_(bodies) {
+  // Checksums on every checkpoint dataset: a restart reads state that must
+  // be exactly what was written, and a flipped bit fails the read instead.
+  h5::Compression sum = c;
+  sum.fletcher32 = true;
+  const h5::Compression plain{0, false, true};
   h5::Group cp = file.createGroup("checkpoint");
   cp.setAttribute("description", "restart state: vedo-sim run --restart FILE");
-  valid_ = cp.createExtendible<std::uint8_t>("valid", {}, {kRowsChunk});
-  counters_ = cp.createExtendible<double>("counters", {6}, {kRowsChunk, 6});
+  valid_ = cp.createExtendible<std::uint8_t>("valid", {}, {kRowsChunk}, plain);
+  counters_ = cp.createExtendible<double>("counters", {6}, {kRowsChunk, 6}, plain);
   counters_.setAttribute("columns", std::vector<std::string>{"time", "step", "dissipated",
                                                              "exchanged", "rebuilds", "removed"});
-  force_ = cp.createExtendible<double>("force", {n_, 3}, {1, chunkRows, 3}, c);
-  torque_ = cp.createExtendible<double>("torque", {n_, 3}, {1, chunkRows, 3}, c);
-  reference_ = cp.createExtendible<double>("reference_position", {n_, 3}, {1, chunkRows, 3}, c);
+  force_ = cp.createExtendible<double>("force", {n_, 3}, {1, chunkRows, 3}, sum);
+  torque_ = cp.createExtendible<double>("torque", {n_, 3}, {1, chunkRows, 3}, sum);
+  reference_ = cp.createExtendible<double>("reference_position", {n_, 3}, {1, chunkRows, 3}, sum);
   h5::Group gs = cp.createGroup("groups");
   for (std::size_t g = 0; g < sim.groups.size(); ++g) {
     const InteractionGroup& G = sim.groups[g];
@@ -30,11 +35,11 @@ CheckpointWriter::CheckpointWriter(h5::Location& file, const Simulation& sim, st
     Group out;
     out.width = G.historyWidth();
     one.setAttribute("width", std::uint64_t(out.width));
-    out.offset = one.createExtendible<std::uint64_t>("offset", {}, {kRowsChunk});
-    out.count = one.createExtendible<std::uint64_t>("count", {}, {kRowsChunk});
-    out.keys = one.createExtendible<std::uint64_t>("keys", {}, {kRowsChunk});
+    out.offset = one.createExtendible<std::uint64_t>("offset", {}, {kRowsChunk}, plain);
+    out.count = one.createExtendible<std::uint64_t>("count", {}, {kRowsChunk}, plain);
+    out.keys = one.createExtendible<std::uint64_t>("keys", {}, {kRowsChunk}, plain);
     out.rows = one.createExtendible<double>("rows", {std::max<hsize_t>(1, out.width)},
-                                            {kRowsChunk, std::max<hsize_t>(1, out.width)});
+                                            {kRowsChunk, std::max<hsize_t>(1, out.width)}, plain);
     groups_.push_back(std::move(out));
   }
 }

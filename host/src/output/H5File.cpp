@@ -340,6 +340,7 @@ Dataset Location::createExtendibleRaw(const std::string& name, hid_t memType,
     if (c.shuffle) check(H5Pset_shuffle(dcpl.get()), "H5Pset_shuffle " + name);
     check(H5Pset_deflate(dcpl.get(), unsigned(c.deflate)), "H5Pset_deflate " + name);
   }
+  if (c.fletcher32) check(H5Pset_fletcher32(dcpl.get()), "H5Pset_fletcher32 " + name);
   return Dataset(Id(check(H5Dcreate2(id(), name.c_str(), memType, space.get(), H5P_DEFAULT,
                                      dcpl.get(), H5P_DEFAULT),
                           "H5Dcreate " + name),

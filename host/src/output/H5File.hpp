@@ -70,6 +70,7 @@ template <> inline hid_t nativeType<std::uint8_t>() {
 struct Compression {
   int deflate = 0; // zlib level 0..9
   bool shuffle = false;
+  bool fletcher32 = false; // a checksum per chunk, verified by every read
 };
 
 // Anything that carries attributes: a file (its root group), group or dataset.

@@ -4,11 +4,20 @@
 #include "vedo/Error.hpp"
 #include "vedo/Simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
+#include <unordered_set>
 
 namespace vedo::host {
 
 namespace {
+
+// A result file is data someone may have sent: every dataset is checked for
+// type, rank and extent against the scenario before a value is read, every
+// value read is checked before it is used, and nothing is allocated from a
+// count that the dataset's own extent does not bound.
 
 [[noreturn]] void bad(const std::string& path, const std::string& why) {
   throw InputError(SourceLoc{path, 0, 0}, "cannot restart from this file: " + why);
@@ -22,8 +31,113 @@ h5::File openResult(const std::string& path) {
   }
 }
 
+std::string shapeText(const std::vector<hsize_t>& d) {
+  std::ostringstream s;
+  s << "[";
+  for (std::size_t k = 0; k < d.size(); ++k) s << (k ? ", " : "") << d[k];
+  s << "]";
+  return s.str();
+}
+
+enum class Kind { Real, Unsigned };
+
+// A dataset `name` of `where` (a group path, for messages) of the given kind,
+// whose extents past the first are exactly `item`, and whose first extent is
+// at least `minRows` (`item` empty and minRows 0: any 1-D extent).
+h5::Dataset need(const std::string& path, const h5::Location& g, const std::string& where,
+                 const std::string& name, Kind kind, const std::vector<hsize_t>& item,
+                 hsize_t minRows) {
+  const std::string full = where + "/" + name;
+  if (!g.exists(name)) bad(path, "dataset " + full + " is missing");
+  h5::Dataset d;
+  try {
+    d = g.openDataset(name);
+  } catch (const std::exception&) {
+    bad(path, full + " is not a dataset");
+  }
+  const hid_t type = H5Dget_type(d.id());
+  if (type < 0) bad(path, "dataset " + full + " has no readable type");
+  const H5T_class_t cls = H5Tget_class(type);
+  const H5T_sign_t sign = cls == H5T_INTEGER ? H5Tget_sign(type) : H5T_SGN_ERROR;
+  const std::size_t size = H5Tget_size(type);
+  H5Tclose(type);
+  if (kind == Kind::Real && !(cls == H5T_FLOAT && size == 8))
+    bad(path, "dataset " + full + " must hold 64-bit floating-point numbers");
+  if (kind == Kind::Unsigned && !(cls == H5T_INTEGER && sign == H5T_SGN_NONE && size == 8))
+    bad(path, "dataset " + full + " must hold unsigned 64-bit integers");
+  std::vector<hsize_t> dims;
+  try {
+    dims = d.dims();
+  } catch (const std::exception&) {
+    bad(path, "dataset " + full + " has no readable shape");
+  }
+  std::vector<std::string> want{minRows > 0 ? ">= " + std::to_string(minRows) : "any"};
+  for (hsize_t k : item) want.push_back(std::to_string(k));
+  std::string wantText = "[";
+  for (std::size_t k = 0; k < want.size(); ++k) wantText += (k ? ", " : "") + want[k];
+  wantText += "]";
+  bool ok = dims.size() == item.size() + 1 && dims[0] >= minRows;
+  for (std::size_t k = 0; ok && k < item.size(); ++k) ok = dims[k + 1] == item[k];
+  if (!ok)
+    bad(path, "dataset " + full + " has shape " + shapeText(dims) + "; the scenario needs " +
+                  wantText);
+  return d;
+}
+
+template <class T>
+std::vector<T> readRows(const std::string& path, const h5::Dataset& d, const std::string& full,
+                        hsize_t first, hsize_t count) {
+  try {
+    return d.readRows<T>(first, count);
+  } catch (const std::bad_alloc&) {
+    bad(path, "dataset " + full + ": not enough memory for " + std::to_string(count) + " rows");
+  } catch (const std::exception& e) {
+    bad(path, "dataset " + full + " cannot be read (" + e.what() + ")");
+  }
+}
+
+std::string stringAttr(const std::string& path, const h5::Object& o, const std::string& where,
+                       const std::string& name) {
+  if (!o.hasAttribute(name)) bad(path, where + " has no attribute '" + name + "'");
+  try {
+    return o.stringAttribute(name);
+  } catch (const std::exception&) {
+    bad(path, "attribute '" + name + "' of " + where + " is not a string");
+  }
+}
+
+h5::Group group(const std::string& path, const h5::Location& g, const std::string& where,
+                const std::string& name) {
+  if (!g.exists(name)) bad(path, "group " + where + "/" + name + " is missing");
+  try {
+    return g.openGroup(name);
+  } catch (const std::exception&) {
+    bad(path, where + "/" + name + " is not a group");
+  }
+}
+
 Vec3 row3(const std::vector<double>& a, std::size_t r) {
   return Vec3(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
+}
+
+bool finite(const double* v, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isfinite(v[k])) return false;
+  return true;
+}
+
+bool allNaN(const double* v, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isnan(v[k])) return false;
+  return true;
+}
+
+// A counter stored as a double that must be a whole number in [0, 2^53].
+std::uint64_t wholeCounter(const std::string& path, double v, const char* name) {
+  if (!(v >= 0 && v <= 9007199254740992.0) || v != std::floor(v))
+    bad(path, std::string("/checkpoint/counters: '") + name +
+                  "' must be a whole number in [0, 2^53], not " + std::to_string(v));
+  return std::uint64_t(v);
 }
 
 } // namespace
@@ -31,18 +145,34 @@ Vec3 row3(const std::vector<double>& a, std::size_t r) {
 RestartSource readRestartSource(const std::string& path) {
   h5::File f = openResult(path);
   if (!f.exists("meta")) bad(path, "no /meta group (not a vedo-sim result file)");
-  h5::Group meta = f.openGroup("meta");
-  if (!meta.hasAttribute("format") || meta.stringAttribute("format") != "vedo-results")
+  h5::Group meta = group(path, f, "", "meta");
+  if (!meta.hasAttribute("format") || stringAttr(path, meta, "/meta", "format") != "vedo-results")
     bad(path, "not a vedo-sim result file");
-  return {meta.stringAttribute("scenario"), meta.stringAttribute("scenario_file")};
+  return {stringAttr(path, meta, "/meta", "scenario"),
+          stringAttr(path, meta, "/meta", "scenario_file")};
 }
 
 std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long long frame) {
   h5::File f = openResult(path);
   if (!f.exists("checkpoint"))
     bad(path, "it holds no checkpoints (write them with system.output: {checkpoint: true})");
-  h5::Group cp = f.openGroup("checkpoint");
-  const auto valid = cp.openDataset("valid").read<std::uint8_t>();
+  h5::Group cp = group(path, f, "", "checkpoint");
+  // /checkpoint/valid is one byte per frame; read as unsigned 64-bit it is
+  // checked the same way as every other counter dataset.
+  const h5::Dataset validSet = [&] {
+    const std::string full = "/checkpoint/valid";
+    if (!cp.exists("valid")) bad(path, "dataset " + full + " is missing");
+    h5::Dataset d = cp.openDataset("valid");
+    const hid_t type = H5Dget_type(d.id());
+    const bool ok = type >= 0 && H5Tget_class(type) == H5T_INTEGER;
+    if (type >= 0) H5Tclose(type);
+    if (!ok) bad(path, "dataset " + full + " must hold integers (0 or 1 per frame)");
+    if (d.dims().size() != 1)
+      bad(path, "dataset " + full + " has shape " + shapeText(d.dims()) + "; it must be 1-D");
+    return d;
+  }();
+  const hsize_t frames = validSet.dims()[0];
+  const auto valid = readRows<std::uint8_t>(path, validSet, "/checkpoint/valid", 0, frames);
   std::uint64_t at = 0;
   if (frame < 0) {
     long long last = -1;
@@ -61,64 +191,156 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
     at = std::uint64_t(frame);
   }
 
-  const auto ids = f.openGroup("static").openDataset("id").read<std::uint64_t>();
-  if (ids.size() != sim.bodies.size())
-    bad(path, std::to_string(ids.size()) + " bodies in the file, " +
-                  std::to_string(sim.bodies.size()) + " made by its scenario now");
-  h5::Group fr = f.openGroup("frames");
-  const auto x = fr.openDataset("position").readRows<double>(at, 1);
-  const auto v = fr.openDataset("velocity").readRows<double>(at, 1);
-  const auto w = fr.openDataset("angular_velocity").readRows<double>(at, 1);
-  const auto q = fr.openDataset("orientation").readRows<double>(at, 1);
-  const auto force = cp.openDataset("force").readRows<double>(at, 1);
-  const auto torque = cp.openDataset("torque").readRows<double>(at, 1);
-  const auto x0 = cp.openDataset("reference_position").readRows<double>(at, 1);
-  const auto counters = cp.openDataset("counters").readRows<double>(at, 1);
+  BodyStore& b = sim.bodies;
+  const hsize_t n = b.size();
+  h5::Group st = group(path, f, "", "static");
+  const h5::Dataset idSet = need(path, st, "/static", "id", Kind::Unsigned, {}, 0);
+  if (idSet.dims()[0] != n)
+    bad(path, std::to_string(idSet.dims()[0]) + " bodies in the file (/static/id), " +
+                  std::to_string(n) + " made by its scenario now");
+  const auto ids = readRows<std::uint64_t>(path, idSet, "/static/id", 0, n);
+  h5::Group fr = group(path, f, "", "frames");
+  const auto rows = [&](const h5::Location& g, const std::string& where, const std::string& name,
+                        hsize_t width) {
+    const h5::Dataset d = need(path, g, where, name, Kind::Real, {n, width}, at + 1);
+    return readRows<double>(path, d, where + "/" + name, at, 1);
+  };
+  const auto x = rows(fr, "/frames", "position", 3);
+  const auto v = rows(fr, "/frames", "velocity", 3);
+  const auto w = rows(fr, "/frames", "angular_velocity", 3);
+  const auto q = rows(fr, "/frames", "orientation", 4);
+  const auto force = rows(cp, "/checkpoint", "force", 3);
+  const auto torque = rows(cp, "/checkpoint", "torque", 3);
+  const auto x0 = rows(cp, "/checkpoint", "reference_position", 3);
+  const auto counters = rows(cp, "/checkpoint", "counters", 6);
 
   std::vector<BodyId> removed;
-  BodyStore& b = sim.bodies;
+  std::unordered_set<std::uint64_t> seen;
+  seen.reserve(std::size_t(n));
   for (std::size_t r = 0; r < ids.size(); ++r) {
-    const Index k = sim.indexOf(ids[r]);
+    const std::string body = "body id " + std::to_string(ids[r]) + " (row " + std::to_string(r) +
+                             " of frame " + std::to_string(at) + ")";
+    if (!seen.insert(ids[r]).second)
+      bad(path, "/static/id: body id " + std::to_string(ids[r]) + " appears more than once");
+    const Index k = ids[r] <= std::numeric_limits<BodyId>::max() ? sim.indexOf(BodyId(ids[r]))
+                                                                  : kNoIndex;
     if (k == kNoIndex || k >= b.size() || b.id[k] != ids[r])
       bad(path, "body id " + std::to_string(ids[r]) + " is not made by its scenario now");
-    if (std::isnan(x[3 * r])) { // removed by the zone of interest before this frame
-      removed.push_back(ids[r]);
+    // A body removed by the zone of interest before this frame is NaN in
+    // every field; any other non-finite value is damage.
+    if (allNaN(&x[3 * r], 3) && allNaN(&v[3 * r], 3)) {
+      removed.push_back(BodyId(ids[r]));
       continue;
     }
+    const auto field = [&](const char* name, const std::vector<double>& a, std::size_t width) {
+      if (!finite(&a[width * r], width))
+        bad(path, std::string(name) + " of " + body + " is not finite");
+    };
+    field("/frames/position", x, 3);
+    field("/frames/velocity", v, 3);
+    field("/frames/angular_velocity", w, 3);
+    field("/frames/orientation", q, 4);
+    field("/checkpoint/force", force, 3);
+    field("/checkpoint/torque", torque, 3);
+    field("/checkpoint/reference_position", x0, 3);
+    const Quat qq(q[4 * r], q[4 * r + 1], q[4 * r + 2], q[4 * r + 3]);
+    if (!(std::abs(qq.norm() - 1.0) < 1e-6))
+      bad(path, "/frames/orientation of " + body + " is not a unit quaternion (norm " +
+                    std::to_string(qq.norm()) + ")");
     b.x[k] = row3(x, r);
     b.v[k] = row3(v, r);
     b.w[k] = row3(w, r);
-    b.q[k] = Quat(q[4 * r], q[4 * r + 1], q[4 * r + 2], q[4 * r + 3]);
+    b.q[k] = qq;
     b.f[k] = row3(force, r);
     b.t[k] = row3(torque, r);
     b.x0[k] = row3(x0, r);
   }
 
-  h5::Group gs = cp.openGroup("groups");
+  h5::Group gs = group(path, cp, "/checkpoint", "groups");
   std::vector<GroupHistory> history(sim.groups.size());
   for (std::size_t g = 0; g < sim.groups.size(); ++g) {
-    const std::string key = std::to_string(g);
+    const InteractionGroup& G = sim.groups[g];
+    const std::string key = std::to_string(g), where = "/checkpoint/groups/" + key;
     if (!gs.exists(key)) bad(path, "no history for interaction group " + key);
-    h5::Group one = gs.openGroup(key);
-    if (one.stringAttribute("name") != sim.groups[g].name)
-      bad(path, "interaction group " + key + " is '" + one.stringAttribute("name") +
-                    "' in the file, '" + sim.groups[g].name + "' in its scenario now");
+    h5::Group one = group(path, gs, "/checkpoint/groups", key);
+    const std::string name = stringAttr(path, one, where, "name");
+    if (name != G.name)
+      bad(path, "interaction group " + key + " is '" + name + "' in the file, '" + G.name +
+                    "' in its scenario now");
     GroupHistory& h = history[g];
-    h.width = std::size_t(one.attribute<std::uint64_t>("width"));
-    const std::uint64_t off = one.openDataset("offset").readRows<std::uint64_t>(at, 1).at(0);
-    const std::uint64_t cnt = one.openDataset("count").readRows<std::uint64_t>(at, 1).at(0);
-    if (cnt > 0) {
-      h.rows = one.openDataset("rows").readRows<double>(off, cnt);
-      if (!sim.groups[g].bonded) h.keys = one.openDataset("keys").readRows<std::uint64_t>(off, cnt);
+    if (!one.hasAttribute("width")) bad(path, where + " has no attribute 'width'");
+    const std::uint64_t width = one.attribute<std::uint64_t>("width");
+    if (width != G.historyWidth())
+      bad(path, where + ": the contact history of group '" + G.name + "' has " +
+                    std::to_string(width) + " values per pair; its law keeps " +
+                    std::to_string(G.historyWidth()));
+    h.width = std::size_t(width);
+    const auto offSet = need(path, one, where, "offset", Kind::Unsigned, {}, at + 1);
+    const auto cntSet = need(path, one, where, "count", Kind::Unsigned, {}, at + 1);
+    const std::uint64_t off = readRows<std::uint64_t>(path, offSet, where + "/offset", at, 1)[0];
+    const std::uint64_t cnt = readRows<std::uint64_t>(path, cntSet, where + "/count", at, 1)[0];
+    const auto rowSet = need(path, one, where, "rows", Kind::Real,
+                             {std::max<hsize_t>(1, width)}, 0);
+    // Bounded by the extent before anything is allocated.
+    const hsize_t stored = rowSet.dims()[0];
+    if (off > stored || cnt > stored - off)
+      bad(path, where + ": frame " + std::to_string(at) + " names history rows " +
+                    std::to_string(off) + " + " + std::to_string(cnt) + ", beyond the " +
+                    std::to_string(stored) + " rows of " + where + "/rows");
+    if (G.bonded && G.stateSize > 0 && cnt != G.bondIds.size())
+      bad(path, where + ": " + std::to_string(cnt) + " bond rows in frame " + std::to_string(at) +
+                    ", the scenario makes " + std::to_string(G.bondIds.size()) + " bonds");
+    if (cnt == 0) continue;
+    h.rows = readRows<double>(path, rowSet, where + "/rows", off, cnt);
+    const std::size_t block = std::size_t(G.maxPoints) * G.stateSize;
+    for (std::size_t r = 0; r < cnt; ++r) {
+      const double* row = h.rows.data() + r * width;
+      if (!finite(row, std::size_t(width)))
+        bad(path, where + "/rows: row " + std::to_string(off + r) + " is not finite");
+      for (std::size_t m = block; m < width; ++m)
+        if (row[m] != 0 && row[m] != 1)
+          bad(path, where + "/rows: row " + std::to_string(off + r) +
+                        " has a live flag that is neither 0 nor 1");
+    }
+    if (G.bonded) continue;
+    const auto keySet = need(path, one, where, "keys", Kind::Unsigned, {}, 0);
+    if (off + cnt > keySet.dims()[0])
+      bad(path, where + ": frame " + std::to_string(at) + " names keys " + std::to_string(off) +
+                    " + " + std::to_string(cnt) + ", beyond the " +
+                    std::to_string(keySet.dims()[0]) + " of " + where + "/keys");
+    h.keys = readRows<std::uint64_t>(path, keySet, where + "/keys", off, cnt);
+    // A key is (first id << 32) ^ second id, grouped by the first id, each
+    // pair once: the rebuild indexes a table by the first id.
+    std::uint64_t prevFirst = 0;
+    std::unordered_set<std::uint64_t> pairs;
+    pairs.reserve(h.keys.size());
+    for (std::size_t r = 0; r < h.keys.size(); ++r) {
+      const std::uint64_t kk = h.keys[r], a = kk >> 32, c = kk & 0xffffffffull;
+      const auto known = [&](std::uint64_t id) {
+        return seen.count(id) != 0;
+      };
+      if (!known(a) || !known(c) || a == c)
+        bad(path, where + "/keys: key " + std::to_string(kk) + " (row " +
+                      std::to_string(off + r) + ") does not name a pair of bodies of the scenario");
+      if (a < prevFirst || !pairs.insert(kk).second)
+        bad(path, where + "/keys: key " + std::to_string(kk) + " (row " +
+                      std::to_string(off + r) + ") is out of order or repeated");
+      prevFirst = a;
     }
   }
   RunCounters c;
+  if (!finite(counters.data(), 6))
+    bad(path, "/checkpoint/counters of frame " + std::to_string(at) + " are not finite");
   c.time = counters[0];
-  c.step = std::uint64_t(counters[1]);
+  if (c.time < 0) bad(path, "/checkpoint/counters: 'time' is negative");
+  c.step = wholeCounter(path, counters[1], "step");
   c.dissipated = counters[2];
   c.exchanged = counters[3];
-  c.rebuilds = std::uint64_t(counters[4]);
-  c.removed = std::uint64_t(counters[5]);
+  c.rebuilds = wholeCounter(path, counters[4], "rebuilds");
+  c.removed = wholeCounter(path, counters[5], "removed");
+  if (c.removed > n)
+    bad(path, "/checkpoint/counters: 'removed' is " + std::to_string(c.removed) + ", more than " +
+                  "the " + std::to_string(n) + " bodies");
   try {
     sim.restore(c, std::move(history), removed);
   } catch (const InputError&) {
