@@ -158,6 +158,16 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
                                                 : "shape '" + m.shape +
                                                       "' is unbounded; use behavior fixed or "
                                                       "prescribed"));
+    // A finite shape whose mass or inertia overflows (a radius of 1e308 m)
+    // would run with every energy 0 or NaN: refused here.
+    if (mi.mp.finite && (!std::isfinite(mi.mass * m.densityFactor) ||
+                         !(mi.mass * m.densityFactor * mi.mp.inertiaPerMass).allFinite()))
+      throw InputError(m.loc, "model '" + m.name + "': its mass (density " +
+                                  std::to_string(m.density) + " kg/m^3 x volume " +
+                                  std::to_string(mi.mp.volume) +
+                                  " m^3) or moments of inertia are not finite numbers; "
+                                  "allowed: shape sizes and densities whose mass and inertia "
+                                  "are below 1e308 (SI)");
     // Mass scaling and the external force, resolved once per model (see
     // MotionKind): the bodies carry the scaled inertia, the law receives one
     // acceleration per model.
@@ -352,9 +362,14 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
     if (std::isfinite(mi.mp.boundingRadius) && mi.mp.boundingRadius > 0)
       rmin = std::min(rmin, mi.mp.boundingRadius);
   const Scalar skin = sys.skin > 0 ? sys.skin : (std::isfinite(rmin) ? 0.2 * rmin : 1e-3);
-  const auto nSteps = std::uint64_t(std::llround(sys.endTime / sys.dt));
+  // Counts in floating point first: a cast of an unbounded ratio is undefined.
+  const double steps = sys.endTime / sys.dt;
+  if (sys.dt > sys.endTime || !(steps <= kMaxSteps))
+    throw InputError(sys.dtLoc, "end_time / dt = " + std::to_string(steps) +
+                                    " steps; allowed: dt <= end_time and at most 1e12 steps");
+  const auto nSteps = std::max<std::uint64_t>(1, std::uint64_t(std::llround(steps)));
   const Scalar every = sys.outputEvery > 0 ? sys.outputEvery : sys.endTime / 100;
-  const auto outEvery = std::max<std::uint64_t>(1, std::uint64_t(std::llround(every / sys.dt)));
+  const auto outEvery = std::uint64_t(std::llround(std::clamp(every / sys.dt, 1.0, 4e18)));
   const bool anyPeriodic = sys.periodic[0] || sys.periodic[1] || sys.periodic[2];
   if (anyPeriodic)
     for (int d = 0; d < 3; ++d)

@@ -114,9 +114,10 @@ Params Params::validate(const ParamSpecs& specs, const RawParams& raw, const Sou
     if (s.kind == ParamKind::Scalar) {
       const double x = v.scalar;
       const bool below = s.minExclusive ? !(x > s.min) : !(x >= s.min);
-      if (!std::isfinite(x) && !(std::isinf(x) && std::isinf(s.max) && x > 0))
-        throw InputError(v.loc, "parameter '" + s.name + "' of " + owner +
-                                    " must be finite; allowed " + s.rangeText());
+      if (!std::isfinite(x) && !(s.allowInfinite && std::isinf(x) && std::isinf(s.max) && x > 0))
+        throw InputError(v.loc, "parameter '" + s.name + "' of " + owner + " = " + num(x) +
+                                    " must be a finite number; allowed " + s.rangeText() +
+                                    (s.unit.empty() || s.unit == "-" ? "" : " " + s.unit));
       if (below || x > s.max)
         throw InputError(v.loc, "parameter '" + s.name + "' of " + owner + " = " + num(x) +
                                     " is out of range; allowed " + s.rangeText() +

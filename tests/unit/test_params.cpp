@@ -2,6 +2,8 @@
 #include "vedo/Params.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 
 using namespace vedo;
 
@@ -73,4 +75,23 @@ TEST_CASE("parameters: defaults, required, unknown and out of range") {
   RawParams choice{{"stiffness", num(1, 3)}, {"mode", bad}};
   CHECK_THROWS_WITH(Params::validate(specs(), choice, {"s.yaml", 2, 1}, "solver 'x'"),
                     Catch::Contains("s.yaml:7:9") && Catch::Contains("did you mean 'mean'"));
+}
+
+// Issue 17, point 10: `youngs_modulus: .inf` passed (an unbounded range let
+// +inf through) while -.inf was refused. Non-finite values are refused with
+// the allowed range unless the parameter declares that +inf means something.
+TEST_CASE("parameters: non-finite values are refused unless the parameter allows +inf") {
+  const double inf = std::numeric_limits<double>::infinity();
+  ParamSpecs open{exclusiveMin(requiredScalar("youngs_modulus", "Pa", 0, inf, "stiffness"))};
+  for (double bad : {inf, -inf, std::nan("")}) {
+    INFO(bad);
+    RawParams raw{{"youngs_modulus", num(bad, 7)}};
+    CHECK_THROWS_WITH(Params::validate(open, raw, {"s.yaml", 2, 1}, "solver 'x'"),
+                      Catch::Contains("s.yaml:7:5") &&
+                          Catch::Contains("must be a finite number; allowed > 0 Pa"));
+  }
+  open[0].allowInfinite = true;
+  RawParams raw{{"youngs_modulus", num(inf, 7)}};
+  CHECK(Params::validate(open, raw, {"s.yaml", 2, 1}, "solver 'x'").scalar("youngs_modulus") ==
+        inf);
 }

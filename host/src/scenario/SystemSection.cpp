@@ -1,12 +1,19 @@
 // `system:` -> SystemParameter.
 #include "scenario/Sections.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
 namespace vedo::host::scenario {
 
 namespace {
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 FieldSpec readField(const Entry& item) {
   const MapView m(item, {"type", "g", "a"}, "a field {type: gravity, g: [x, y, z]}");
@@ -117,6 +124,17 @@ void readSystem(Context& c, const Entry& e) {
   const Entry& end = m.require("end_time", "simulated time in s, > 0");
   s.endTime = positive(end, "s");
   s.endLoc = end.loc;
+  // The step count, in floating point: end_time / dt cast to an integer
+  // unchecked ran 9.2e18 steps, or none when dt > end_time.
+  if (s.dt > s.endTime)
+    fail(dt.loc, "system.dt = " + shortNumber(s.dt) +
+                     " s is longer than end_time = " + shortNumber(s.endTime) +
+                     " s: the run would make no step; allowed: dt <= "
+                     "end_time");
+  const double steps = s.endTime / s.dt;
+  if (!(steps <= kMaxSteps))
+    fail(end.loc, "end_time / dt = " + shortNumber(steps) + " steps; allowed: 1 to " +
+                      shortNumber(kMaxSteps) + " steps (raise dt or lower end_time)");
   s.outputLoc = e.keyLoc;
   if (const Entry* o = m.find("output")) readOutput(s, *o);
   if (s.outputEvery == 0) s.outputEvery = s.endTime / 100;

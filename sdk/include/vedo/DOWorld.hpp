@@ -16,6 +16,10 @@ struct FieldSpec {
   SourceLoc loc;
 };
 
+// The most steps a run may make: end_time / dt beyond it is a typo (a dt in
+// the wrong unit), not a simulation anyone can wait for.
+constexpr double kMaxSteps = 1e12;
+
 struct SystemParameter {
   Scalar dt = 0;
   Scalar endTime = 0;

@@ -30,6 +30,9 @@ struct ParamSpec {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool minExclusive = false;
+  // +inf is a value only where the parameter says so (an unbounded length);
+  // elsewhere a non-finite number is refused, whatever the range.
+  bool allowInfinite = false;
   std::vector<std::string> choices; // for Text; empty = free text
 
   std::string rangeText() const;
