@@ -135,8 +135,14 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
     const auto& sf = reg.shape(m.shape, m.shapeLoc);
     const Params sp = Params::validate(sf.params, m.shapeParams, m.loc,
                                        "shape '" + m.shape + "' of model '" + m.name + "'");
-    mi.row = sim.shapes[mi.shape].type->shapeRow(sp);
-    mi.mp = sim.shapes[mi.shape].type->massProperties(mi.row.data());
+    try {
+      mi.row = sim.shapes[mi.shape].type->shapeRow(sp);
+      mi.mp = sim.shapes[mi.shape].type->massProperties(mi.row.data());
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(locationFor(m.shapeParams, e.what(), m.loc), e.what());
+    }
     const auto& mf = reg.motion(m.behavior, m.behaviorLoc);
     const Params mp = Params::validate(mf.params, m.behaviorParams, m.behaviorLoc,
                                        "behavior '" + m.behavior + "' of model '" + m.name + "'");
@@ -394,20 +400,42 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   return a;
 }
 
-} // namespace
-
-Assembly assemble(const DOWorld& world, const Registry& registry) {
+// The bodies made and the first neighbour search done: every check of the
+// input a run makes before its first step, `check` included.
+Assembly assembleChecked(const DOWorld& world, const Registry& registry) {
   Assembly a = build(world, registry, true);
   if (a.simulation->bodies.size() == 0)
     throw InputError(world.system.loc, "the scenario places no bodies (objects: is empty)");
-  a.simulation->initialize();
+  const SystemParameter& sys = world.system;
+  try {
+    a.simulation->initialize();
+  } catch (const InputError&) {
+    throw;
+  } catch (const SimulationFault&) {
+    throw;
+  } catch (const Error& e) {
+    // The broad phase's refusals are about the system section (the
+    // periodic cell against the search cells).
+    const std::string what = e.what();
+    throw InputError(what.find("periodic") != std::string::npos && sys.periodicLoc.line > 0
+                         ? sys.periodicLoc
+                         : sys.loc,
+                     what);
+  }
+  return a;
+}
+
+} // namespace
+
+Assembly assemble(const DOWorld& world, const Registry& registry) {
+  Assembly a = assembleChecked(world, registry);
   const SystemParameter& sys = world.system;
   if (sys.relaxSteps > 0) a.simulation->relax(sys.relaxSteps, sys.relaxOverlap);
   return a;
 }
 
 void validate(const DOWorld& world, const Registry& registry) {
-  build(world, registry, false);
+  assembleChecked(world, registry);
 }
 
 } // namespace vedo

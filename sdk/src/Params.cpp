@@ -2,6 +2,7 @@
 
 #include "vedo/Error.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -162,6 +163,21 @@ bool Params::given(const std::string& name) const {
 SourceLoc Params::loc(const std::string& name) const {
   auto it = given_.find(name);
   return it == given_.end() ? SourceLoc{} : it->second;
+}
+
+SourceLoc locationFor(const RawParams& raw, const std::string& message, const SourceLoc& fallback) {
+  std::size_t best = std::string::npos;
+  SourceLoc at = fallback;
+  const auto word = [](char ch) { return std::isalnum((unsigned char)ch) || ch == '_'; };
+  for (const auto& [name, value] : raw)
+    for (std::size_t p = message.find(name); p != std::string::npos;
+         p = message.find(name, p + 1)) {
+      const std::size_t end = p + name.size();
+      if ((p > 0 && word(message[p - 1])) || (end < message.size() && word(message[end]))) continue;
+      if (p < best && value.loc.line > 0) best = p, at = value.loc;
+      break;
+    }
+  return at;
 }
 
 ParamSpec requiredText(std::string name, std::string description) {

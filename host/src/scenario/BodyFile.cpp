@@ -2,6 +2,8 @@
 
 #include "scenario/NumberText.hpp"
 #include "vedo/Error.hpp"
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 namespace vedo::host::scenario {
@@ -54,13 +56,28 @@ void store(BodyRow& row, const std::string& column, double v) {
 } // namespace
 
 std::vector<BodyRow> readBodyFile(const std::string& path, const std::vector<std::string>& columns,
-                                  const SourceLoc& openedFrom) {
+                                  const SourceLoc& openedFrom, std::uint64_t maxRows) {
+  // A device or a pipe (/dev/zero) never ends: only regular files are read.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw InputError(openedFrom, "body file '" + path + "' is not a regular file");
   std::ifstream in(path);
   if (!in) throw InputError(openedFrom, "cannot open body file '" + path + "'");
   std::vector<BodyRow> rows;
   std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
+  std::vector<char> buf(kMaxBodyLine + 2);
+  long long lineNo = 0;
+  while (true) {
+    in.getline(buf.data(), std::streamsize(buf.size()));
+    const std::streamsize got = in.gcount();
+    if (in.fail() && !in.eof() && got == std::streamsize(buf.size()) - 1)
+      throw InputError(SourceLoc{path, int(std::min<long long>(lineNo + 1, 2147483647)), 1},
+                       "line longer than " + std::to_string(kMaxBodyLine) +
+                           " characters; a body file holds one body per line");
+    if (got == 0 && (in.eof() || in.fail())) break;
+    line.assign(buf.data());
+    in.clear(in.rdstate() & ~std::ios::failbit);
     ++lineNo;
     const std::vector<Token> tokens = split(line);
     if (tokens.empty()) continue;
@@ -87,7 +104,12 @@ std::vector<BodyRow> readBodyFile(const std::string& path, const std::vector<std
       if (columns[k] == "radius") row.radiusLoc = tokenAt;
       store(row, columns[k], *v);
     }
+    if (rows.size() >= maxRows)
+      throw InputError(at, "more bodies than the limit of " + std::to_string(maxRows) +
+                               " left by system.max_bodies; raise it with system: "
+                               "{max_bodies: N} if the machine has the memory");
     rows.push_back(row);
+    if (in.eof()) break;
   }
   if (rows.empty()) throw InputError(openedFrom, "body file '" + path + "' lists no bodies");
   return rows;

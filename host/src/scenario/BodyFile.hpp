@@ -4,6 +4,7 @@
 #pragma once
 
 #include "vedo/Types.hpp"
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,15 @@ struct BodyRow {
   SourceLoc loc, radiusLoc;
 };
 
+// Longest line a body file may have (a line of 11 columns of 24 characters
+// is under 300): anything longer is not a body list.
+constexpr std::size_t kMaxBodyLine = 4096;
+
 // `columns` must be valid names (checked by the caller, which knows where
-// they were written); `openedFrom` locates the reference for an unreadable file.
+// they were written); `openedFrom` locates the reference for an unreadable
+// file. The file must be a regular file of lines up to kMaxBodyLine
+// characters listing at most `maxRows` bodies (system.max_bodies).
 std::vector<BodyRow> readBodyFile(const std::string& path, const std::vector<std::string>& columns,
-                                  const SourceLoc& openedFrom);
+                                  const SourceLoc& openedFrom, std::uint64_t maxRows);
 
 } // namespace vedo::host::scenario

@@ -12,9 +12,16 @@ const MassProperties& ModelShapes::of(const DOModel& model) {
   const Params params = Params::validate(factory.params, model.shapeParams, model.loc, owner);
   if (!factory.make)
     throw Error("shape '" + model.shape + "' (plugin '" + factory.plugin + "') has no factory");
-  const auto type = factory.make(params);
-  const std::vector<Scalar> row = type->shapeRow(params);
-  return cache_.emplace(model.name, type->massProperties(row.data())).first->second;
+  try {
+    const auto type = factory.make(params);
+    const std::vector<Scalar> row = type->shapeRow(params);
+    return cache_.emplace(model.name, type->massProperties(row.data())).first->second;
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    // A shape's own check ("sphere: radius must be positive"): at the value.
+    throw InputError(locationFor(model.shapeParams, e.what(), model.loc), e.what());
+  }
 }
 
 Scalar ModelShapes::boundingRadius(const DOModel& model, const SourceLoc& at) {

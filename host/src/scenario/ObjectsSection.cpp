@@ -5,6 +5,7 @@
 #include "vedo/Generators.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <unordered_map>
 
@@ -15,6 +16,26 @@ namespace {
 const std::vector<std::string> kBodyKeys{"model",       "position", "velocity", "angular_velocity",
                                          "orientation", "axis",     "id"};
 const std::vector<std::string> kGenerators{"lattice", "random_fill", "file", "ring"};
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// Before a generator allocates `more` bodies: the total stays within
+// system.max_bodies, so a mistyped count fails here with an estimate of what
+// it would have cost instead of allocating 10^15 bodies.
+void admit(const Context& c, double more, const Entry& e) {
+  const double total = double(c.world.bodies.size()) + more;
+  const double limit = double(c.world.system.maxBodies);
+  if (total <= limit) return;
+  fail(e.loc, e.path + ": " + shortNumber(more) + " bodies (" + shortNumber(total) +
+                  " in all, about " + shortNumber(total * kBytesPerBody / 1e9) +
+                  " GB of memory) exceed the limit of " + shortNumber(limit) +
+                  " bodies; raise it with system: {max_bodies: N} (up to " +
+                  shortNumber(double(kMaxMaxBodies)) + ") if the machine has the memory");
+}
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
@@ -104,7 +125,9 @@ void readLattice(Context& c, const Entry& e) {
   }
   const Vec3 origin = vector3(m.require("origin", "the first site [x, y, z] in m"));
   const Scalar spacing = positive(m.require("spacing", "nearest-site distance in m"), "m");
-  const auto count = cellCounts(m.require("count", "cells per axis [nx, ny, nz]"));
+  const Entry& countEntry = m.require("count", "cells per axis [nx, ny, nz]");
+  const auto count = cellCounts(countEntry);
+  admit(c, double(count[0]) * count[1] * count[2] * (lt == LatticeType::FCC ? 4 : 1), countEntry);
   if (const Entry* v = m.find("velocity")) b.velocity = vector3(*v);
   for (const Vec3& x : latticeSites(lt, origin, spacing, count)) {
     b.position = x;
@@ -198,6 +221,9 @@ void readRandomFill(Context& c, const Entry& e) {
   Scalar gap = 0;
   if (const Entry* g = m.find("min_gap")) gap = nonNegative(*g, "m");
 
+  double total = 0;
+  for (const Part& p : parts) total += double(p.count);
+  admit(c, total, e);
   std::vector<Scalar> radii;
   for (const Part& p : parts) {
     const Scalar r = c.shapes.boundingRadius(modelOf(c, p.model), p.loc);
@@ -281,7 +307,10 @@ void readFile(Context& c, const Entry& e) {
   const std::uint32_t model = modelRef(c, modelEntry);
   std::vector<std::string> columns{"x", "y", "z"};
   if (const Entry* cols = m.find("columns")) columns = readColumns(*cols);
-  const auto rows = readBodyFile(path, columns, pathEntry.loc);
+  const std::uint64_t room = c.world.system.maxBodies > c.world.bodies.size()
+                                 ? c.world.system.maxBodies - c.world.bodies.size()
+                                 : 0;
+  const auto rows = readBodyFile(path, columns, pathEntry.loc, room);
   const bool radiusGiven = contains(columns, "radius");
   const Scalar radius =
       radiusGiven ? c.shapes.boundingRadius(modelOf(c, model), modelEntry.loc) : 0;

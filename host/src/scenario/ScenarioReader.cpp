@@ -14,9 +14,24 @@ namespace {
 const std::vector<std::string> kTopKeys{"vedo",    "plugins",      "system",      "models",
                                         "objects", "interactions", "measurements"};
 
+// A scenario is a text file someone wrote: a device (/dev/zero) or a file
+// of gigabytes would be read without end, so both are refused up front.
+constexpr std::uintmax_t kMaxScenarioBytes = 256u << 20;
+
 std::string readText(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(SourceLoc{path, 0, 0}, "the scenario is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path, 0, 0}, "cannot open the scenario file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxScenarioBytes)
+    throw InputError(SourceLoc{path, 0, 0},
+                     "the scenario file is " + std::to_string(size) + " bytes; allowed: at most " +
+                         std::to_string(kMaxScenarioBytes) +
+                         " (put long body lists in a body file: objects: [{file: ...}])");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

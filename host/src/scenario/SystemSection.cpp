@@ -114,7 +114,7 @@ void readRelax(SystemParameter& s, const Entry& e) {
 void readSystem(Context& c, const Entry& e) {
   const MapView m(e,
                   {"dt", "end_time", "output", "fields", "mediator", "skin", "seed",
-                   "max_overlap_ratio", "sort_every", "periodic", "zone", "relax"},
+                   "max_overlap_ratio", "sort_every", "periodic", "zone", "relax", "max_bodies"},
                   "a map {dt: ..., end_time: ..., ...}");
   SystemParameter& s = c.world.system;
   s.loc = e.keyLoc;
@@ -152,6 +152,8 @@ void readSystem(Context& c, const Entry& e) {
   if (const Entry* p = m.find("periodic")) readPeriodic(s, *p);
   if (const Entry* z = m.find("zone")) readZone(s, *z);
   if (const Entry* r = m.find("relax")) readRelax(s, *r);
+  if (const Entry* mb = m.find("max_bodies"))
+    s.maxBodies = std::uint64_t(integer(*mb, 1, (long long)kMaxMaxBodies));
 }
 
 } // namespace vedo::host::scenario

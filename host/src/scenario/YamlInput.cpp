@@ -88,14 +88,14 @@ MapView::MapView(const Entry& map, std::vector<std::string> allowed, const std::
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end())
       fail(keyLoc, "unknown key '" + name + "'" + (map.path.empty() ? "" : " in " + map.path) +
                        "; " + suggest(name, allowed));
+    index_.emplace(name, entries_.size());
     entries_.push_back(std::move(e));
   }
 }
 
 const Entry* MapView::find(const std::string& key) const {
-  for (const auto& e : entries_)
-    if (e.key == key) return &e;
-  return nullptr;
+  const auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
 const Entry& MapView::require(const std::string& key, const std::string& what) const {

@@ -8,6 +8,7 @@
 #include "vedo/Params.hpp"
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -54,6 +55,9 @@ public:
 private:
   Entry self_;
   std::vector<Entry> entries_;
+  // key -> index in entries_: a map of n keys is checked for duplicates in
+  // O(n), not O(n^2) (80 000 keys took 22 s).
+  std::unordered_map<std::string, std::size_t> index_;
 };
 
 // Items of a list, each with path "<path>[i]" (0-based).

@@ -33,8 +33,14 @@ ParamSpecs Polyhedron::specs() {
   };
 }
 
+namespace {
+constexpr Scalar kMaxAspect = 10000;
+} // namespace
+
 std::vector<Scalar> Polyhedron::rowFromPoints(const std::vector<Vec3>& points, Scalar size,
                                               SizeBy by, bool wantSieve) {
+  for (const Vec3& x : points)
+    if (!x.allFinite()) throw Error("polyhedron: every vertex coordinate must be a finite number");
   ConvexMesh m = meshFromTriangles(points, convexHull(points));
   PrincipalFrame pf = toPrincipalFrame(m);
   auto extents = [](const ConvexMesh& mm) {
@@ -45,6 +51,13 @@ std::vector<Scalar> Polyhedron::rowFromPoints(const std::vector<Vec3>& points, S
     return e;
   };
   Vec3 dims = extents(m);
+  // A hull far longer than it is thick is a mistyped vertex (a fuzzed file's
+  // -2147483649 among millimetres kept the sieve search busy for minutes),
+  // not an aggregate: its mass, contacts and sieve size would all be noise.
+  if (!(dims[2] > 0) || !(dims[0] <= kMaxAspect * dims[2]))
+    throw Error("polyhedron: the vertices' hull is " + std::to_string(dims[0]) + " long and " +
+                std::to_string(dims[2]) + " thick; allowed: longest / shortest extent <= " +
+                std::to_string(int(kMaxAspect)) + " (is a vertex mistyped?)");
   Scalar sieve = std::numeric_limits<Scalar>::quiet_NaN();
   if (wantSieve || (size > 0 && by == SizeBy::Sieve)) sieve = sieveSize(m.vertices).side;
   if (size > 0) {

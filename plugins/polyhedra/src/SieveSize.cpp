@@ -65,7 +65,10 @@ SieveFit sieveSize(const std::vector<Vec3>& v) {
   Candidate best = all[0];
   for (std::size_t c = 0; c < keep; ++c) {
     Candidate x = all[c];
-    for (Scalar step = 0.03; step > 1e-9;) {
+    // Each accepted move lowers the side; the count is bounded all the same
+    // (a few hundred moves in practice), so no hull can keep it going.
+    int moves = 0;
+    for (Scalar step = 0.03; step > 1e-9 && moves < 100000; ++moves) {
       bool moved = false;
       for (int m = 0; m < 27; ++m) {
         if (m == 13) continue;

@@ -26,7 +26,9 @@ struct Assembly {
 // Throws InputError naming the scenario location on any invalid input.
 Assembly assemble(const DOWorld& world, const Registry& registry);
 
-// Only the checks (`vedo-sim check`): every name and parameter, no bodies made.
+// Every check `assemble` makes (`vedo-sim check`): names, parameters, the
+// bodies and their ids, the first neighbour search (a periodic cell against
+// the search cells); no relaxation, no step.
 void validate(const DOWorld& world, const Registry& registry);
 
 // Registers the kernel's own motion laws (mobile, fixed, prescribed), the

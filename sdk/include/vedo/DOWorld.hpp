@@ -19,6 +19,12 @@ struct FieldSpec {
 // The most steps a run may make: end_time / dt beyond it is a typo (a dt in
 // the wrong unit), not a simulation anyone can wait for.
 constexpr double kMaxSteps = 1e12;
+// Bodies a scenario may make unless system.max_bodies raises it, and the
+// most it may be raised to. A body costs about kBytesPerBody of memory in
+// the reader and the BodyStore together (a rough figure for messages).
+constexpr std::uint64_t kDefaultMaxBodies = 10000000;
+constexpr std::uint64_t kMaxMaxBodies = 2000000000;
+constexpr double kBytesPerBody = 1000;
 
 struct SystemParameter {
   Scalar dt = 0;
@@ -33,6 +39,9 @@ struct SystemParameter {
   Scalar skin = -1;             // neighbour skin; < 0: 0.2 x smallest radius
   std::uint64_t seed = 1;       // for stochastic motion laws and generators
   Scalar maxOverlapRatio = 0.5; // stop when overlap / radius exceeds this
+  // The most bodies the objects may make (system.max_bodies): checked by the
+  // reader before any generator allocates them.
+  std::uint64_t maxBodies = kDefaultMaxBodies;
   std::array<bool, 3> periodic{false, false, false};
   Vec3 boxLo = Vec3::Zero(), boxHi = Vec3::Zero(); // the periodic cell
   // Morton re-sort every k-th neighbour rebuild (0: never). Between two sorts a

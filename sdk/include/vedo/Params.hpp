@@ -65,6 +65,11 @@ struct RawParam {
 };
 using RawParams = std::map<std::string, RawParam>;
 
+// Where to report `message`, an error a plugin raised about these parameters
+// without a location: the first parameter whose name it mentions, else
+// `fallback` (the block).
+SourceLoc locationFor(const RawParams& raw, const std::string& message, const SourceLoc& fallback);
+
 // Validated parameters: every declared name present (defaults filled in).
 class Params {
 public:
