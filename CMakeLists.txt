@@ -11,6 +11,13 @@ endif()
 option(VEDO_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(VEDO_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(VEDO_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(VEDO_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies VEDO_SANITIZE)" OFF)
+if(VEDO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VEDO_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(VEDO_SANITIZE ON)
+endif()
 
 include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
@@ -41,8 +48,15 @@ if(VEDO_SANITIZE)
   # GCC 12's flow analysis gives false maybe-uninitialized reports on
   # libstdc++'s own std::function/std::regex once ASan instruments them.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+    -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(VEDO_FUZZ)
+  # Coverage for libFuzzer in every library the targets reach, plugins too.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(cmake/VedoPlugin.cmake)
@@ -81,6 +95,9 @@ add_subdirectory(host)
 add_subdirectory(plugins)
 if(VEDO_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(VEDO_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Plotting from result files (Python 3 with h5py and matplotlib).

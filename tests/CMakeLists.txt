@@ -27,12 +27,9 @@ add_subdirectory(cli)
 add_test(NAME out-of-tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(out-of-tree PROPERTIES TIMEOUT 900)
 
-# The same code under AddressSanitizer and UndefinedBehaviorSanitizer.
-if(NOT VEDO_SANITIZE)
-  add_test(NAME sanitizers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sanitize.sh ${PROJECT_SOURCE_DIR}
-    ${PROJECT_BINARY_DIR})
-  set_tests_properties(sanitizers PROPERTIES TIMEOUT 1500)
-endif()
+# The sanitizer pass is not a test here: a whole second build inside one
+# ctest entry hit its timeout on a loaded machine. .ci/run configures a
+# second tree with -DVEDO_SANITIZE=ON (and the fuzz targets) and runs its ctest.
 
 # vedo-plot draws snapshots, contours and series from a real result file.
 add_test(NAME vedo-plot COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plot/test_vedo_plot.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

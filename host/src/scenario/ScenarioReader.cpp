@@ -1,6 +1,7 @@
 #include "scenario/ScenarioReader.hpp"
 
 #include "scenario/Sections.hpp"
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -86,7 +87,8 @@ DOWorld readScenario(const std::string& path, const Registry& registry) {
 }
 
 DOWorld readScenarioText(const std::string& text, const std::string& nameForMessages,
-                         const std::string& baseDir, const Registry& registry) {
+                         const std::string& baseDir, const Registry& registry,
+                         std::uint64_t bodyCap) {
   const YAML::Node root = parseYaml(text, nameForMessages);
   const Entry rootE = rootEntry(root, nameForMessages);
   const MapView top(topLevel(root, rootE), kTopKeys);
@@ -101,6 +103,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
                           " is not supported; this build reads version 1");
   if (const Entry* p = top.find("plugins")) world.plugins = readPlugins(*p);
   readSystem(c, top.require("system", "dt, end_time, ..."));
+  if (bodyCap > 0) world.system.maxBodies = std::min(world.system.maxBodies, bodyCap);
   readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
   readObjects(c, top.require("objects", "a list of bodies and generators"));
   if (const Entry* i = top.find("interactions")) readInteractions(c, *i);

@@ -5,6 +5,7 @@
 
 #include "vedo/DOWorld.hpp"
 #include "vedo/Registry.hpp"
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,9 @@ DOWorld readScenario(const std::string& path, const Registry& registry);
 
 // The same from text. `nameForMessages` is used in locations and for the
 // default output name; data files are looked up relative to `baseDir`.
+// `bodyCap` > 0 lowers system.max_bodies to at most that (the fuzz targets).
 DOWorld readScenarioText(const std::string& text, const std::string& nameForMessages,
-                         const std::string& baseDir, const Registry& registry);
+                         const std::string& baseDir, const Registry& registry,
+                         std::uint64_t bodyCap = 0);
 
 } // namespace vedo::host
