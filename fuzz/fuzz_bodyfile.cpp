@@ -25,9 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));
   }
   try {
-    const auto rows =
-        vedo::host::scenario::readBodyFile(path, columns, vedo::SourceLoc{"fuzz.yaml", 1, 1},
-                                           (pick & 32) ? 3 : 100000);
+    const auto rows = vedo::host::scenario::readBodyFile(
+        path, columns, vedo::SourceLoc{"fuzz.yaml", 1, 1}, (pick & 32) ? 3 : 100000);
     for (const auto& r : rows)
       if (!r.x.allFinite() || !r.v.allFinite() || !r.w.allFinite()) __builtin_trap();
   } catch (const vedo::InputError&) {

@@ -77,8 +77,8 @@ const Fixture& fixture() {
     Fixture x;
     const std::string dir = fuzz::scratchDir();
     std::ofstream(dir + "/good.yaml") << kScenario;
-    const std::string cmd = "cd '" + dir + "' && '" + VEDO_SIM +
-                            "' run --quiet good.yaml >/dev/null 2>&1";
+    const std::string cmd =
+        "cd '" + dir + "' && '" + VEDO_SIM + "' run --quiet good.yaml >/dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) std::abort();
     std::ifstream in(dir + "/good.h5", std::ios::binary);
     std::ostringstream s;
@@ -138,9 +138,10 @@ void edit(hid_t file, FuzzedDataProvider& in) {
     std::vector<unsigned char> bytes(n * H5Tget_size(type));
     for (auto& b : bytes) b = in.ConsumeIntegral<unsigned char>();
     H5Ldelete(file, name.c_str(), H5P_DEFAULT);
-    const hid_t space = rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims.data(), nullptr);
-    const hid_t d = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
-                               H5P_DEFAULT);
+    const hid_t space =
+        rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims.data(), nullptr);
+    const hid_t d =
+        H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (d >= 0) {
       if (!bytes.empty()) H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
       H5Dclose(d);
@@ -175,7 +176,8 @@ void edit(hid_t file, FuzzedDataProvider& in) {
     std::vector<hsize_t> dims(std::size_t(rank)), coord(std::size_t(rank));
     H5Sget_simple_extent_dims(space, dims.data(), nullptr);
     hsize_t rest = at;
-    for (int k = rank - 1; k >= 0; --k) coord[std::size_t(k)] = rest % dims[std::size_t(k)], rest /= dims[std::size_t(k)];
+    for (int k = rank - 1; k >= 0; --k)
+      coord[std::size_t(k)] = rest % dims[std::size_t(k)], rest /= dims[std::size_t(k)];
     H5Sselect_elements(space, H5S_SELECT_SET, 1, coord.data());
     const hsize_t one = 1;
     const hid_t mem = H5Screate_simple(1, &one, nullptr);

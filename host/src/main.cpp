@@ -5,8 +5,8 @@
 #include "vedo/Error.hpp"
 
 #include <cstdio>
-#include <new>
 #include <cstring>
+#include <new>
 #include <string>
 #if defined(__GLIBC__)
 #include <malloc.h>

@@ -177,8 +177,8 @@ TEST_CASE("restart hostile: duplicate body ids", "[restart][hostile]") {
     id[5] = id[4];
     replace(f, "static/id", id, {});
   });
-  CHECK_THAT(refused(p), Catch::Contains("/static/id: body id") &&
-                             Catch::Contains("appears more than once"));
+  CHECK_THAT(refused(p),
+             Catch::Contains("/static/id: body id") && Catch::Contains("appears more than once"));
 }
 
 TEST_CASE("restart hostile: a NaN velocity of a body still present", "[restart][hostile]") {
@@ -188,8 +188,8 @@ TEST_CASE("restart hostile: a NaN velocity of a body still present", "[restart][
     v[2 * d[1] * 3 + 7] = std::numeric_limits<double>::infinity();
     replace(f, "frames/velocity", v, d);
   });
-  CHECK_THAT(refused(p), Catch::Contains("/frames/velocity of body id") &&
-                             Catch::Contains("is not finite"));
+  CHECK_THAT(refused(p),
+             Catch::Contains("/frames/velocity of body id") && Catch::Contains("is not finite"));
 }
 
 TEST_CASE("restart hostile: contact keys that name no pair of the scenario", "[restart][hostile]") {
@@ -224,23 +224,24 @@ TEST_CASE("restart hostile: a flipped bit fails the checkpoint's checksum", "[re
   const fs::path p = goodFile() / "flipped.h5";
   fs::copy_file(goodFile() / "pile.h5", p, fs::copy_options::overwrite_existing);
   haddr_t addr = 0;
+  hsize_t size = 0;
   {
+    // The chunk of frame 2, the one the restart reads.
     h5::File f = h5::File::open(p.string());
     h5::Dataset d = f.openDataset("checkpoint/force");
-    hid_t space = H5Dget_space(d.id());
-    std::vector<hsize_t> offset(3, 0);
+    const hsize_t at[3] = {2, 0, 0};
     unsigned mask = 0;
-    hsize_t size = 0;
-    REQUIRE(H5Dget_chunk_info(d.id(), space, 2, offset.data(), &mask, &addr, &size) >= 0);
-    H5Sclose(space);
+    REQUIRE(H5Dget_chunk_info_by_coord(d.id(), at, &mask, &addr, &size) >= 0);
+    REQUIRE(size > 8);
   }
   {
     std::fstream io(p, std::ios::in | std::ios::out | std::ios::binary);
-    io.seekg(std::streamoff(addr) + 100);
+    const auto where = std::streamoff(addr + size / 2);
+    io.seekg(where);
     char c = 0;
     io.read(&c, 1);
     c = char(c ^ 0x10);
-    io.seekp(std::streamoff(addr) + 100);
+    io.seekp(where);
     io.write(&c, 1);
   }
   CHECK_THAT(refused(p), Catch::Contains("/checkpoint/force cannot be read"));

@@ -79,8 +79,8 @@ h5::Dataset need(const std::string& path, const h5::Location& g, const std::stri
   bool ok = dims.size() == item.size() + 1 && dims[0] >= minRows;
   for (std::size_t k = 0; ok && k < item.size(); ++k) ok = dims[k + 1] == item[k];
   if (!ok)
-    bad(path, "dataset " + full + " has shape " + shapeText(dims) + "; the scenario needs " +
-                  wantText);
+    bad(path,
+        "dataset " + full + " has shape " + shapeText(dims) + "; the scenario needs " + wantText);
   return d;
 }
 
@@ -222,8 +222,8 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
                              " of frame " + std::to_string(at) + ")";
     if (!seen.insert(ids[r]).second)
       bad(path, "/static/id: body id " + std::to_string(ids[r]) + " appears more than once");
-    const Index k = ids[r] <= std::numeric_limits<BodyId>::max() ? sim.indexOf(BodyId(ids[r]))
-                                                                  : kNoIndex;
+    const Index k =
+        ids[r] <= std::numeric_limits<BodyId>::max() ? sim.indexOf(BodyId(ids[r])) : kNoIndex;
     if (k == kNoIndex || k >= b.size() || b.id[k] != ids[r])
       bad(path, "body id " + std::to_string(ids[r]) + " is not made by its scenario now");
     // A body removed by the zone of interest before this frame is NaN in
@@ -279,8 +279,8 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
     const auto cntSet = need(path, one, where, "count", Kind::Unsigned, {}, at + 1);
     const std::uint64_t off = readRows<std::uint64_t>(path, offSet, where + "/offset", at, 1)[0];
     const std::uint64_t cnt = readRows<std::uint64_t>(path, cntSet, where + "/count", at, 1)[0];
-    const auto rowSet = need(path, one, where, "rows", Kind::Real,
-                             {std::max<hsize_t>(1, width)}, 0);
+    const auto rowSet =
+        need(path, one, where, "rows", Kind::Real, {std::max<hsize_t>(1, width)}, 0);
     // Bounded by the extent before anything is allocated.
     const hsize_t stored = rowSet.dims()[0];
     if (off > stored || cnt > stored - off)
@@ -316,15 +316,13 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
     pairs.reserve(h.keys.size());
     for (std::size_t r = 0; r < h.keys.size(); ++r) {
       const std::uint64_t kk = h.keys[r], a = kk >> 32, c = kk & 0xffffffffull;
-      const auto known = [&](std::uint64_t id) {
-        return seen.count(id) != 0;
-      };
+      const auto known = [&](std::uint64_t id) { return seen.count(id) != 0; };
       if (!known(a) || !known(c) || a == c)
-        bad(path, where + "/keys: key " + std::to_string(kk) + " (row " +
-                      std::to_string(off + r) + ") does not name a pair of bodies of the scenario");
+        bad(path, where + "/keys: key " + std::to_string(kk) + " (row " + std::to_string(off + r) +
+                      ") does not name a pair of bodies of the scenario");
       if (a < prevFirst || !pairs.insert(kk).second)
-        bad(path, where + "/keys: key " + std::to_string(kk) + " (row " +
-                      std::to_string(off + r) + ") is out of order or repeated");
+        bad(path, where + "/keys: key " + std::to_string(kk) + " (row " + std::to_string(off + r) +
+                      ") is out of order or repeated");
       prevFirst = a;
     }
   }
