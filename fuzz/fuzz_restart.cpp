@@ -36,7 +36,7 @@ models:
   bead: {shape: sphere, radius: 1.0e-3, density: 2500, group: beads}
   floor: {shape: plane, density: 0, behavior: fixed, group: walls}
 objects:
-  - lattice: {model: bead, origin: [0, 0, 0.00099], spacing: 0.00199, count: [3, 2, 2]}
+  - lattice: {model: bead, type: sc, origin: [0, 0, 0.00099], spacing: 0.00199, count: [3, 2, 2]}
   - {model: floor, position: [0, 0, 0]}
 interactions:
   - between: [beads, beads]

@@ -8,3 +8,8 @@ vedo_add_plugin(contact-laws ENTRY src/Plugin.cpp
     src/OneWaySpring.cpp
     src/TwoWaySpring.cpp)
 vedo_plugin_tests(contact-laws)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Under the sanitizers clang leaves the Hertz batch's `omp simd` loop scalar
+  # and says so as a warning (-Wpass-failed): a missed optimisation, not a fault.
+  set_source_files_properties(src/HertzMindlin.cpp PROPERTIES COMPILE_OPTIONS -Wno-pass-failed)
+endif()

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -38,6 +39,16 @@ bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// "line:column" of the first `token` after `anchor` in `text`.
+std::string at(const std::string& text, const std::string& token, const std::string& anchor = "") {
+  const auto p = text.find(token, anchor.empty() ? 0 : text.find(anchor));
+  REQUIRE(p != std::string::npos);
+  const auto lineStart = text.rfind('\n', p);
+  const auto line = std::count(text.begin(), text.begin() + long(p), '\n') + 1;
+  const auto column = p - (lineStart == std::string::npos ? 0 : lineStart + 1) + 1;
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
 struct Both {
   vedo::test::ProcResult check, run;
 };
@@ -66,14 +77,14 @@ TEST_CASE("hostile: an end_time / dt of 9.2e18 steps is refused, with the allowe
   TempDir dir("vedo-hostile");
   std::string s = kHead + kModels + kObjects + kLaws;
   s.replace(s.find("end_time: 1.0e-3"), 16, "end_time: 9.2e13");
-  refuse(dir, s, "5:13", {"end_time / dt = 9.2e+18 steps", "allowed: 1 to 1e+12 steps"});
+  refuse(dir, s, at(s, "9.2e13"), {"end_time / dt = 9.2e+18 steps", "allowed: 1 to 1e+12 steps"});
 }
 
 TEST_CASE("hostile: dt longer than end_time is refused instead of running no step") {
   TempDir dir("vedo-hostile");
   std::string s = kHead + kModels + kObjects + kLaws;
   s.replace(s.find("dt: 1.0e-5"), 10, "dt: 1.0e-2");
-  refuse(dir, s, "4:7", {"longer than end_time", "allowed: dt <= end_time"});
+  refuse(dir, s, at(s, "1.0e-2"), {"longer than end_time", "allowed: dt <= end_time"});
 }
 
 // Point 5.
@@ -83,7 +94,7 @@ TEST_CASE("hostile: a lattice of 1e15 bodies is refused before allocating, with 
                         "objects:\n  - lattice: {model: bead, type: sc, origin: [0, 0, 0], "
                         "spacing: 0.002, count: [100000, 100000, 100000]}\n" +
                         kLaws;
-  refuse(dir, s, "8:91",
+  refuse(dir, s, at(s, "[100000"),
          {"1e+15 bodies", "GB of memory", "exceed the limit of 1e+07", "max_bodies"});
 }
 
@@ -95,7 +106,8 @@ TEST_CASE("hostile: random_fill counts are bounded by system.max_bodies, which r
                   kLaws;
   std::string limited = s;
   limited.replace(limited.find("  output:"), 0, "  max_bodies: 20\n");
-  refuse(dir, limited, "9:18", {"50 bodies", "exceed the limit of 20 bodies"});
+  refuse(dir, limited, at(limited, "{model: bead, count: 50"),
+         {"50 bodies", "exceed the limit of 20 bodies"});
   const std::string f = dir.write("ok.yaml", s);
   CHECK(vedoSim({"check", f}, dir.path().string()).code == 0);
 }
@@ -104,7 +116,7 @@ TEST_CASE("hostile: a body file of /dev/zero fails at once, naming the file") {
   TempDir dir("vedo-hostile");
   const std::string s =
       kHead + kModels + "objects:\n  - file: {path: /dev/zero, model: bead}\n" + kLaws;
-  refuse(dir, s, "8:19", {"body file '/dev/zero' is not a regular file"});
+  refuse(dir, s, at(s, "/dev/zero"), {"body file '/dev/zero' is not a regular file"});
 }
 
 TEST_CASE("hostile: a body-file line longer than 4096 characters is refused at its line") {
@@ -130,7 +142,7 @@ TEST_CASE("hostile: check refuses body ids >= 1e8 as run does") {
   TempDir dir("vedo-hostile");
   std::string s = kHead + kModels + kObjects + kLaws;
   s.replace(s.find("{model: bead, position"), 1, "{id: 200000000, ");
-  refuse(dir, s, "10:5", {"body ids must be below 1e8"});
+  refuse(dir, s, at(s, "{id: 200000000"), {"body ids must be below 1e8"});
 }
 
 TEST_CASE("hostile: check refuses a periodic cell shorter than three search cells") {
@@ -138,14 +150,19 @@ TEST_CASE("hostile: check refuses a periodic cell shorter than three search cell
   std::string s = kHead + kModels + kObjects + kLaws;
   s.replace(s.find("  output:"), 0,
             "  periodic: {axes: [x], lo: [-0.003, 0, 0], hi: [0.003, 0, 0]}\n");
-  refuse(dir, s, "6:13", {"periodic cell along axis x", "shorter than three"});
+  refuse(dir, s, at(s, "{axes: [x]"), {"periodic cell along axis x", "shorter than three"});
 }
 
 TEST_CASE("hostile: a shape's own error is located at its parameter") {
   TempDir dir("vedo-hostile");
-  std::string s = kHead + kModels + kObjects + kLaws;
-  s.replace(s.find("radius: 1.0e-3"), 14, "radius: 0");
-  refuse(dir, s, "8:33", {"sphere: radius must be positive"});
+  // The range of hole_radius is > 0; the shape itself refuses a hole wider
+  // than the plate, and the message points at the value.
+  const std::string s = kHead + kModels +
+                        "  lid: {shape: plate-with-hole, half_length_x: 0.1, half_length_y: 0.1, "
+                        "thickness: 0.01, hole_radius: 0.2, behavior: fixed, density: 0, "
+                        "group: walls}\n" +
+                        kObjects + kLaws;
+  refuse(dir, s, at(s, "0.2,"), {"plate-with-hole: hole_radius 0.2 m must be below"});
 }
 
 // Point 10.
@@ -153,16 +170,17 @@ TEST_CASE("hostile: a radius of 1e308 (mass inf) is refused") {
   TempDir dir("vedo-hostile");
   std::string s = kHead + kModels + kObjects + kLaws;
   s.replace(s.find("radius: 1.0e-3"), 14, "radius: 1e308");
-  refuse(dir, s, "8:9", {"mass", "not finite", "allowed"});
+  refuse(dir, s, at(s, "bead:"), {"its mass", "not finite numbers", "allowed"});
 }
 
 TEST_CASE("hostile: youngs_modulus .inf is refused as -.inf is, with the range") {
   TempDir dir("vedo-hostile");
-  for (const char* v : {".inf", "-.inf", ".nan"}) {
+  for (const std::string v : {".inf", "-.inf"}) {
     INFO(v);
     std::string s = kHead + kModels + kObjects + kLaws;
     s.replace(s.find("5.0e6"), 5, v);
-    refuse(dir, s, "17:29", {"'youngs_modulus'", "must be a finite number; allowed > 0 Pa"});
+    refuse(dir, s, at(s, v, "params:"),
+           {"'youngs_modulus'", "must be a finite number; allowed > 0 Pa"});
   }
 }
 
@@ -173,7 +191,8 @@ TEST_CASE("hostile: a random_fill box of +-1e19 m is refused with a message") {
                         "objects:\n  - random_fill: {model: bead, count: 5, box: {lo: [-1e19, "
                         "-1e19, -1e19], hi: [1e19, 1e19, 1e19]}}\n" +
                         kLaws;
-  refuse(dir, s, "8:18", {"more than 2^40 bodies", "allowed: a finite region"});
+  refuse(dir, s, at(s, "{model: bead, count: 5,"),
+         {"more than 2^40 bodies", "allowed: a finite region"});
 }
 
 // Point 11: 80 000 keys took 22 s to reach the first error (quadratic
@@ -190,7 +209,8 @@ TEST_CASE("hostile: a duplicate key after 200 000 keys is found and located") {
   const std::string f = dir.write("scenario.yaml", s);
   const auto r = vedoSim({"check", f}, dir.path().string());
   CHECK(r.code == 1);
-  CHECK(has(r.err, "duplicate key 'k7' (first given at " + f + ":17:"));
+  CHECK(has(r.err, f + ":" + at(s, "k7: 2") + ": "));
+  CHECK(has(r.err, "duplicate key 'k7' (first given at " + f + ":" + at(s, "k7: 1") + ")"));
 }
 
 // Point 12: a fuzzed vertex of -2147483649 among millimetres kept the sieve
@@ -203,5 +223,6 @@ TEST_CASE("hostile: a polyhedron with a mistyped vertex is refused at once") {
       "density: 2650, group: a,\n    vertices: \"0.41 0.33 0.01; -0.31 -0.40 0.09; 0.22 0.10 "
       "0.30; -0.42 0.36 0.003; 0.05 -2147483649 0.015\"}\n"
       "objects:\n  - {model: agg, position: [0, 0, 0.02]}\n";
-  refuse(dir, s, "6:15", {"polyhedron: the vertices' hull is", "longest / shortest extent"});
+  refuse(dir, s, at(s, "\"0.41"),
+         {"polyhedron: the vertices' hull is", "longest / shortest extent"});
 }

@@ -41,7 +41,7 @@ int run(const std::string& args, const fs::path& dir, std::string* err = nullptr
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// 60 beads settling on a floor with friction (a contact history with keys),
+// 60 beads (and the floor: 61 bodies) settling on a floor with friction (a contact history with keys),
 // checkpoints at t = 0, 0.005, 0.01.
 const fs::path& goodFile() {
   static const fs::path dir = [] {
@@ -53,7 +53,7 @@ const fs::path& goodFile() {
         << "  fields: [{type: gravity, g: [0, 0, -9.81]}]\n"
         << "models:\n  bead: {shape: sphere, radius: 1.0e-3, density: 2500, group: beads}\n"
         << "  floor: {shape: plane, density: 0, behavior: fixed, group: walls}\n"
-        << "objects:\n  - lattice: {model: bead, origin: [0, 0, 0.00099], spacing: 0.00199, "
+        << "objects:\n  - lattice: {model: bead, type: sc, origin: [0, 0, 0.00099], spacing: 0.00199, "
            "count: [5, 4, 3]}\n"
         << "  - {model: floor, position: [0, 0, 0]}\n"
         << "interactions:\n"
@@ -117,8 +117,8 @@ TEST_CASE("restart hostile: fewer bodies in the frames than in the file's ids",
     x.resize(d[0] * (d[1] - 1) * 3);
     replace(f, "frames/position", x, {d[0], d[1] - 1, 3});
   });
-  CHECK_THAT(refused(p), Catch::Contains("/frames/position has shape [3, 59, 3]") &&
-                             Catch::Contains("[>= 2, 60, 3]"));
+  CHECK_THAT(refused(p), Catch::Contains("/frames/position has shape [3, 60, 3]") &&
+                             Catch::Contains("[>= 3, 61, 3]"));
 }
 
 TEST_CASE("restart hostile: fewer bodies in /static/id", "[restart][hostile]") {
@@ -127,7 +127,7 @@ TEST_CASE("restart hostile: fewer bodies in /static/id", "[restart][hostile]") {
     id.pop_back();
     replace(f, "static/id", id, {});
   });
-  CHECK_THAT(refused(p), Catch::Contains("59 bodies in the file (/static/id), 60 made"));
+  CHECK_THAT(refused(p), Catch::Contains("60 bodies in the file (/static/id), 61 made"));
 }
 
 TEST_CASE("restart hostile: two columns instead of three", "[restart][hostile]") {
@@ -135,7 +135,7 @@ TEST_CASE("restart hostile: two columns instead of three", "[restart][hostile]")
     const auto d = f.openDataset("checkpoint/force").dims();
     replace(f, "checkpoint/force", std::vector<double>(d[0] * d[1] * 2, 0.0), {d[0], d[1], 2});
   });
-  CHECK_THAT(refused(p), Catch::Contains("/checkpoint/force has shape [3, 60, 2]"));
+  CHECK_THAT(refused(p), Catch::Contains("/checkpoint/force has shape [3, 61, 2]"));
 }
 
 TEST_CASE("restart hostile: short counters", "[restart][hostile]") {

@@ -212,7 +212,9 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
   const auto force = rows(cp, "/checkpoint", "force", 3);
   const auto torque = rows(cp, "/checkpoint", "torque", 3);
   const auto x0 = rows(cp, "/checkpoint", "reference_position", 3);
-  const auto counters = rows(cp, "/checkpoint", "counters", 6);
+  const auto counters = readRows<double>(
+      path, need(path, cp, "/checkpoint", "counters", Kind::Real, {6}, at + 1),
+      "/checkpoint/counters", at, 1);
 
   std::vector<BodyId> removed;
   std::unordered_set<std::uint64_t> seen;

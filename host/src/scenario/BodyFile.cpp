@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 namespace vedo::host::scenario {
 
@@ -67,17 +68,19 @@ std::vector<BodyRow> readBodyFile(const std::string& path, const std::vector<std
   std::vector<BodyRow> rows;
   std::string line;
   std::vector<char> buf(kMaxBodyLine + 2);
-  long long lineNo = 0;
+  int lineNo = 0;
   while (true) {
     in.getline(buf.data(), std::streamsize(buf.size()));
     const std::streamsize got = in.gcount();
     if (in.fail() && !in.eof() && got == std::streamsize(buf.size()) - 1)
-      throw InputError(SourceLoc{path, int(std::min<long long>(lineNo + 1, 2147483647)), 1},
+      throw InputError(SourceLoc{path, lineNo + 1, 1},
                        "line longer than " + std::to_string(kMaxBodyLine) +
                            " characters; a body file holds one body per line");
     if (got == 0 && (in.eof() || in.fail())) break;
     line.assign(buf.data());
     in.clear(in.rdstate() & ~std::ios::failbit);
+    if (lineNo == std::numeric_limits<int>::max())
+      throw InputError(SourceLoc{path, lineNo, 1}, "more than 2^31 - 1 lines in a body file");
     ++lineNo;
     const std::vector<Token> tokens = split(line);
     if (tokens.empty()) continue;

@@ -116,7 +116,7 @@ std::vector<Scalar> Polyhedron::shapeRow(const Params& p) const {
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {
-    throw InputError(p.loc("generator"), e.what());
+    throw InputError(gen == "vertices" ? p.loc("vertices") : p.loc("generator"), e.what());
   }
 }
 
