@@ -21,6 +21,10 @@ const char* kUsage =
     "options:\n"
     "  --plugin-path DIR     look for plugins in DIR first (repeatable)\n"
     "  --output FILE         result file (overrides system.output.file)\n"
+    "  --overwrite           replace an existing result file and its .xmf sidecars\n"
+    "                        (without it, run and check refuse an existing output)\n"
+    "  --allow-plugin-paths  check: load plugins the scenario names by path (that runs\n"
+    "                        their code; run always loads them and says so first)\n"
     "  --progress MODE       auto (default: a live line on a terminal), always, never\n"
     "  --quiet               no progress, no banner\n"
     "  --plugin-order A,B,C  load plugins in this order instead of the scenario's\n"
@@ -93,6 +97,10 @@ int main(int argc, char** argv) {
         o.restartFrame = std::strtoll(frame.c_str(), &end, 10);
         if (frame.empty() || *end != '\0' || o.restartFrame < 0)
           return usage("--restart-frame takes a frame number >= 0, not '" + frame + "'");
+      } else if (a == "--overwrite") {
+        o.overwrite = true;
+      } else if (a == "--allow-plugin-paths") {
+        o.allowPluginPaths = true;
       } else if (a == "--quiet") {
         o.quiet = true;
       } else if (!a.empty() && a[0] == '-') {

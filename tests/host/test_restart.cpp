@@ -130,11 +130,11 @@ TEST_CASE("restart: refused with a clear message when it cannot be done", "[rest
   CHECK(run("--restart missing.h5", dir, &err) == 1);
   CHECK_THAT(err, Catch::Contains("missing.h5"));
   writeScenario(dir / "pour.yaml", true);
-  REQUIRE(run("pour.yaml", dir) == 0);
+  REQUIRE(run("--overwrite pour.yaml", dir) == 0);
   CHECK(run("--restart pour.h5 --restart-frame 9", dir, &err) == 1);
   CHECK_THAT(err, Catch::Contains("frame 9 does not exist"));
   CHECK(run("--restart pour.h5 --output pour.h5", dir, &err) == 1);
-  CHECK_THAT(err, Catch::Contains("cannot write into the file it restarts from"));
+  CHECK_THAT(err, Catch::Contains("the output 'pour.h5' is the run's input 'pour.h5'"));
   CHECK(run("pour.yaml --restart pour.h5", dir, &err) == 2);
   fs::remove_all(dir);
 }

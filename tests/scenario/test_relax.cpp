@@ -103,7 +103,7 @@ TEST_CASE("relaxation: vedo-sim reports it in the run summary") {
   std::string yaml = fill(true);
   yaml.replace(yaml.find("end_time: 1"), 11, "end_time: 0.001");
   std::ofstream(dir / "relax.yaml") << yaml;
-  const std::string cmd = std::string(VEDO_SIM) + " run --quiet --output " +
+  const std::string cmd = std::string(VEDO_SIM) + " run --quiet --overwrite --output " +
                           (dir / "relax.h5").string() + " " + (dir / "relax.yaml").string();
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);

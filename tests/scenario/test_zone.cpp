@@ -173,7 +173,7 @@ TEST_CASE("zone of interest: vedo-sim reports the removed bodies, the file store
   std::string yaml = scene(true);
   yaml.replace(yaml.find("end_time: 1"), 11, "end_time: 0.2\n  output: {every: 0.05}");
   std::ofstream(dir / "zone.yaml") << yaml;
-  const std::string cmd = std::string(VEDO_SIM) + " run --quiet --output " +
+  const std::string cmd = std::string(VEDO_SIM) + " run --quiet --overwrite --output " +
                           (dir / "zone.h5").string() + " " + (dir / "zone.yaml").string();
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);

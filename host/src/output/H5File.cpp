@@ -375,7 +375,7 @@ void holdMetadataUntilFlush(hid_t file) {
 
 } // namespace
 
-File File::create(const std::string& path) {
+File File::create(const std::string& path, bool exclusive) {
   quiet();
   Id fapl = fileAccess();
   // Metadata in an order that a killed process leaves readable (OrderedDriver.hpp).
@@ -387,10 +387,11 @@ File File::create(const std::string& path) {
   check(H5Pset_istore_k(fcpl.get(), 64), "H5Pset_istore_k");
   // Default (oldest) format bounds: a file that was not closed cleanly then
   // opens without h5clear, unlike the 1.10 superblock with status flags.
-  File f(
-      Id(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), "creating " + path),
-         H5Fclose),
-      path);
+  File f(Id(check(H5Fcreate(path.c_str(), exclusive ? H5F_ACC_EXCL : H5F_ACC_TRUNC, fcpl.get(),
+                            fapl.get()),
+                  "creating " + path),
+            H5Fclose),
+         path);
   holdMetadataUntilFlush(f.id());
   return f;
 }
@@ -411,7 +412,11 @@ void File::flush() {
 
 void File::close() {
   quiet();
+  if (!valid()) return;
+  takeOrderedCloseError(); // one left by a file released without close()
   id_.close();
+  const std::string e = takeOrderedCloseError();
+  if (!e.empty()) throw std::runtime_error("closing " + path_ + ": " + e);
 }
 
 } // namespace vedo::host::h5

@@ -211,10 +211,12 @@ public:
   // Creates (truncates) a file for writing. Metadata is held in memory until
   // flush(), so a process killed between flushes leaves the file exactly as
   // the last flush wrote it.
-  static File create(const std::string& path);
+  // exclusive: fail if `path` exists (O_EXCL) instead of truncating it.
+  static File create(const std::string& path, bool exclusive = false);
   static File open(const std::string& path, bool writable = false);
 
   const std::string& path() const { return path_; }
+  void renamed(const std::string& path) { path_ = path; } // for messages, after a rename
   void flush(); // H5Fflush(H5F_SCOPE_GLOBAL): to the OS, not fsync
   void close(); // idempotent
 

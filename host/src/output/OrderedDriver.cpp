@@ -37,6 +37,13 @@ struct OrderedFile {
   };
   std::vector<Held> held;            // metadata written since the last flush, in order
   std::map<haddr_t, haddr_t> onDisk; // metadata blocks written by earlier flushes: start -> end
+  // After a failed write (a full disk) nothing more is written: the file on
+  // disk keeps the state of the last good flush. Writes still "succeed" (a
+  // dataset or file whose close fails stays registered in HDF5, which closes
+  // it again at exit, on freed memory: exit 139); every flush but the one at
+  // close fails with the first error, so the host sees it at its next flush.
+  bool broken = false;
+  std::string brokenWhy; // "writing data: No space left on device"
 };
 
 OrderedFile* of(H5FD_t* f) {
@@ -49,10 +56,27 @@ const OrderedFile* of(const H5FD_t* f) {
 // Blocks written before that lie closer than this go out in one write.
 constexpr haddr_t kRunGap = 16 * 1024;
 
+thread_local int lastError = 0; // errno of the last fail()
+
 herr_t fail(const char* what, int err) {
+  lastError = err;
   H5Epush2(H5E_DEFAULT, __FILE__, what, __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR, "%s: %s",
            what, std::strerror(err));
   return -1;
+}
+
+std::mutex& closeErrorMutex() {
+  static std::mutex m;
+  return m;
+}
+std::string& closeError() {
+  static std::string e;
+  return e;
+}
+// A failure while closing is recorded here, not returned (see `broken`).
+void recordCloseError(const std::string& what) {
+  std::lock_guard<std::mutex> lock(closeErrorMutex());
+  if (closeError().empty()) closeError() = what;
 }
 
 bool writeAll(int fd, haddr_t addr, const unsigned char* p, std::size_t n) {
@@ -93,7 +117,33 @@ void markOnDisk(OrderedFile& f, haddr_t a, haddr_t b) {
 herr_t readAt(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, void* buffer);
 
 // Writes the held metadata in the order of the header comment.
+void breakFile(OrderedFile& f, const char* what, int err) {
+  if (f.broken) return;
+  f.broken = true;
+  f.brokenWhy = std::string(what) + ": " + std::strerror(err);
+}
+
+// The first failure again, for every flush after it.
+herr_t failBroken(const OrderedFile& f) {
+  H5Epush2(H5E_DEFAULT, __FILE__, "flush", __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR,
+           "%s (nothing more is written to this file)", f.brokenWhy.c_str());
+  return -1;
+}
+
+herr_t commitHeld(OrderedFile& f);
 herr_t commit(OrderedFile& f) {
+  if (f.broken) {
+    f.held.clear();
+    f.heldEnd = 0;
+    return failBroken(f);
+  }
+  lastError = 0;
+  const herr_t r = commitHeld(f);
+  if (r < 0) breakFile(f, "writing metadata", lastError ? lastError : EIO);
+  return r;
+}
+
+herr_t commitHeld(OrderedFile& f) {
   if (f.held.empty()) return 0;
   std::size_t index = 0;
   const auto put = [&](haddr_t addr, const unsigned char* p, std::size_t n) {
@@ -181,15 +231,19 @@ H5FD_t* openFile(const char* name, unsigned flags, hid_t, haddr_t maxaddr) {
 
 herr_t closeFile(H5FD_t* file) {
   OrderedFile* f = of(file);
+  const bool wasBroken = f->broken;
   herr_t r = 0;
   try {
     r = commit(*f);
   } catch (...) {
     r = -1;
   }
-  if (::close(f->fd) != 0 && r == 0) r = fail("closing the file", errno);
+  // Never a failure for HDF5 (see `broken`): recorded for File::close.
+  if (r < 0 && !wasBroken) recordCloseError(f->brokenWhy);
+  if (::close(f->fd) != 0 && r == 0)
+    recordCloseError(std::string("closing: ") + std::strerror(errno));
   delete f;
-  return r;
+  return 0;
 }
 
 int compare(const H5FD_t* a, const H5FD_t* b) {
@@ -255,10 +309,14 @@ herr_t writeAt(H5FD_t* file, H5FD_mem_t type, hid_t, haddr_t addr, size_t size,
                const void* buffer) {
   OrderedFile* f = of(file);
   const auto* p = static_cast<const unsigned char*>(buffer);
+  if (f->broken) return 0; // dropped; the next flush fails (see `broken`)
   if (type == H5FD_MEM_DRAW) {
     // Raw data goes out at once: nothing points to a chunk before the
     // metadata that does is written.
-    if (!writeAll(f->fd, addr, p, size)) return fail("writing data", errno);
+    if (!writeAll(f->fd, addr, p, size)) {
+      breakFile(*f, "writing data", errno);
+      return 0;
+    }
     f->diskEnd = std::max(f->diskEnd, addr + size);
     return 0;
   }
@@ -271,28 +329,47 @@ herr_t writeAt(H5FD_t* file, H5FD_mem_t type, hid_t, haddr_t addr, size_t size,
   return 0;
 }
 
-herr_t flushFile(H5FD_t* file, hid_t, hbool_t) {
+herr_t flushFile(H5FD_t* file, hid_t, hbool_t closing) {
+  OrderedFile* f = of(file);
+  const bool wasBroken = f->broken;
+  herr_t r = -1;
   try {
-    return commit(*of(file));
+    r = commit(*f);
   } catch (...) {
-    return -1;
+    breakFile(*f, "writing metadata", ENOMEM);
   }
+  if (r >= 0 || !closing) return r;
+  if (!wasBroken) recordCloseError(f->brokenWhy);
+  return 0; // a close must succeed for HDF5 (see `broken`)
 }
 
 herr_t truncateFile(H5FD_t* file, hid_t, hbool_t closing) {
   OrderedFile* f = of(file);
+  const bool wasBroken = f->broken;
   // While the file is open it is only ever extended: a shorter file could
   // cut what the superblock on disk still counts as allocated. At the close
   // everything is written first, then the unused end goes.
-  if (closing) {
+  if (closing || f->broken) {
+    herr_t r = -1;
     try {
-      if (commit(*f) < 0) return -1;
+      r = commit(*f);
     } catch (...) {
-      return -1;
+      breakFile(*f, "writing metadata", ENOMEM);
+    }
+    if (r < 0) {
+      if (!closing) return r;
+      if (!wasBroken) recordCloseError(f->brokenWhy);
+      return 0; // a close must succeed for HDF5 (see `broken`)
     }
   }
+  if (f->broken) return closing ? 0 : failBroken(*f);
   if (f->diskEnd < f->eoa || (closing && f->diskEnd != f->eoa)) {
-    if (::ftruncate(f->fd, off_t(f->eoa)) != 0) return fail("setting the file's size", errno);
+    if (::ftruncate(f->fd, off_t(f->eoa)) != 0) {
+      breakFile(*f, "setting the file's size", errno);
+      if (!closing) return failBroken(*f);
+      recordCloseError(f->brokenWhy);
+      return 0;
+    }
     f->diskEnd = f->eoa;
   }
   return 0;
@@ -339,6 +416,13 @@ hid_t orderedDriver() {
   static const H5FD_class_t cls = makeClass();
   std::call_once(once, [] { id = H5FDregister(&cls); });
   return id;
+}
+
+std::string takeOrderedCloseError() {
+  std::lock_guard<std::mutex> lock(closeErrorMutex());
+  std::string e;
+  e.swap(closeError());
+  return e;
 }
 
 void setOrderedWriteHook(std::function<void(std::size_t)> hook) {

@@ -25,11 +25,17 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 
 namespace vedo::host::h5 {
 
 // The driver's id, registered on first use.
 hid_t orderedDriver();
+
+// A failure while a file of this driver was closed ("" if none), cleared
+// by the call. Closing never fails for HDF5 itself: after a failed write
+// (ENOSPC) the driver writes nothing more and HDF5 can release the file.
+std::string takeOrderedCloseError();
 
 // Tests only: called before each metadata write of a flush with its index in
 // that flush (a test ends the process there to see what a kill leaves).

@@ -25,6 +25,7 @@
 // Every [T...] dataset has the same extent after each write: they are all
 // extended and written before the flush, and shrunk back if a write fails.
 #include "output/ResultWriter.hpp"
+#include "output/OutputTarget.hpp"
 
 #include "vedo/Simulation.hpp"
 
@@ -37,6 +38,8 @@
 #include <iostream>
 #include <limits>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace vedo::host {
 
@@ -81,15 +84,6 @@ std::string isoNow() {
   return buf;
 }
 
-std::string sidecarPath(const std::string& path, const std::string& suffix = "") {
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
-    return path.substr(0, dot) + suffix + ".xmf";
-  }
-  return path + suffix + ".xmf";
-}
-
 std::string baseName(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -118,9 +112,13 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
   for (std::size_t r = 0; r < ids_.size(); ++r) denseIds_ = denseIds_ && ids_[r] == r + 1;
 
   // Built under a temporary name and renamed once flushed: a run killed
-  // before that leaves no half-made file under the result's name.
+  // before that leaves no half-made file under the result's name. The
+  // temporary is created afresh (O_EXCL, a stale one removed, a link never
+  // followed) and the rename does not replace an existing result unless
+  // options.overwrite (the caller checked the target: OutputTarget.hpp).
   const std::string partial = path_ + ".partial";
-  file_ = h5::File::create(partial);
+  removeStaleTemporary(partial);
+  file_ = h5::File::create(partial, /*exclusive=*/true);
   try {
     writeMeta(sim, pluginsDescription);
     writeStatic(sim);
@@ -134,15 +132,32 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
     std::remove(partial.c_str());
     throw;
   }
-  if (std::rename(partial.c_str(), path_.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    file_.close();
+  try {
+    renameInto(partial, path_, options_.overwrite);
+  } catch (...) {
+    releaseDatasets();
+    file_ = {};
     std::remove(partial.c_str());
-    throw std::runtime_error("result output: cannot rename " + partial + " to " + path_ + ": " +
-                             why);
+    throw;
+  }
+  file_.renamed(path_);
+  // An overwritten result's contacts sidecar would name rows this file lacks.
+  if (options_.overwrite && !contacts_) {
+    struct stat s {};
+    const std::string stale = sidecarPath(path_, "-contacts");
+    if (::lstat(stale.c_str(), &s) == 0 && (S_ISREG(s.st_mode) || S_ISLNK(s.st_mode)))
+      ::unlink(stale.c_str());
   }
   // A sidecar (with no frames) from the start, so the pair is always complete.
-  flush();
+  try {
+    flush();
+  } catch (...) {
+    // No sidecar (a full disk): the file just made goes too, as if never made.
+    releaseDatasets();
+    file_ = {};
+    std::remove(path_.c_str());
+    throw;
+  }
 }
 
 ResultWriter::~ResultWriter() {
@@ -389,6 +404,7 @@ void ResultWriter::writeSummaries() {
 
 void ResultWriter::write(const Simulation& sim) {
   if (closed_) throw std::runtime_error("result output: " + path_ + " is closed");
+  if (failed_) throw std::runtime_error("result output: " + path_ + " failed at an earlier write");
   // Sampled before anything is extended: a measurement that throws leaves
   // the file as it was.
   for (MeasurementOut& m : measurements_) {
@@ -461,6 +477,7 @@ void ResultWriter::write(const Simulation& sim) {
     if (checkpoint_) checkpoint_->write(sim, t, rowIndex_);
   } catch (...) {
     rollback(t);
+    failed_ = true; // an HDF5 error leaves no state worth writing to
     throw;
   }
   XdmfFrame fr{double(sim.time()), sim.stepIndex(), contactRows_, 0};
@@ -470,6 +487,18 @@ void ResultWriter::write(const Simulation& sim) {
   }
   frames_.push_back(fr);
   if (options_.flushEachWrite) flush();
+}
+
+void ResultWriter::flush() {
+  if (closed_ || failed_) return;
+  try {
+    flushNow();
+  } catch (...) {
+    // A failed flush (a full disk): the file and its sidecar on disk keep
+    // the last good flush; nothing more is written to either.
+    failed_ = true;
+    throw;
+  }
 }
 
 void ResultWriter::rollback(std::uint64_t frames) noexcept {
@@ -493,15 +522,18 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
   }
 }
 
-void ResultWriter::flush() {
-  if (closed_) return;
+void ResultWriter::flushNow() {
   file_.flush();
   // Only after the HDF5 flush: the sidecar never names a frame the file on
   // disk does not hold.
   if (xmfFrames_ != frames_.size()) {
-    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_));
+    // The first sidecar may not replace a file that was there before the
+    // run (unless overwrite); later ones replace the run's own.
+    const bool replace = options_.overwrite || xmfFrames_ != ~std::uint64_t(0);
+    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_), replace);
     if (contacts_)
-      writeFileAtomically(contactsXmfPath_, xdmfContactsText(h5Name_, n_, contactRows_, frames_));
+      writeFileAtomically(contactsXmfPath_, xdmfContactsText(h5Name_, n_, contactRows_, frames_),
+                          replace);
     xmfFrames_ = frames_.size();
   }
 }
@@ -521,8 +553,10 @@ void ResultWriter::close() {
   if (closed_) return;
   std::exception_ptr error;
   try {
-    writeSummaries();
-    flush();
+    if (!failed_) {
+      writeSummaries();
+      flush();
+    }
   } catch (...) {
     error = std::current_exception();
   }

@@ -29,6 +29,7 @@ struct ResultOptions {
   int deflate = 1;            // zlib level for /frames; 0: uncompressed
   bool shuffle = true;        // byte shuffle before deflate
   bool flushEachWrite = true; // write() ends with flush()
+  bool overwrite = false;     // replace an existing result and its sidecars (--overwrite)
 };
 
 class ResultWriter {
@@ -44,8 +45,11 @@ public:
   void addMeasurement(const std::string& name, const std::string& type, vedo::Measurement& m);
 
   void write(const vedo::Simulation& sim); // one output step
-  void flush();                            // H5Fflush + rewrite the XDMF sidecar
-  void close();                            // idempotent; the destructor calls it
+  // H5Fflush + rewrite the XDMF sidecar. After a failure (a full disk)
+  // write() throws, flush() does nothing and close() only releases the file,
+  // whose flushed frames stay readable.
+  void flush();
+  void close(); // idempotent; the destructor calls it
 
   const std::string& path() const { return path_; }
   const std::string& xdmfPath() const { return xmfPath_; }
@@ -58,6 +62,7 @@ private:
   // rowIndex_[r] = body index holding the r-th smallest id, now.
   void mapRows(const vedo::Simulation& sim);
   void rollback(std::uint64_t frames) noexcept;
+  void flushNow();
   void releaseDatasets();
 
   std::string path_, xmfPath_, h5Name_;
@@ -101,6 +106,7 @@ private:
   std::vector<Index> rowIndex_;
   std::vector<double> buf3_, buf4_;
   bool closed_ = false;
+  bool failed_ = false; // a write or flush failed: nothing more is written
 };
 
 } // namespace vedo::host

@@ -1,4 +1,5 @@
 #include "output/Xdmf.hpp"
+#include "output/OutputTarget.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -173,14 +174,15 @@ std::string xdmfContactsText(const std::string& h5Name, std::uint64_t bodies,
   return std::move(x.out);
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+void writeFileAtomically(const std::string& path, const std::string& text, bool replace) {
   const std::string tmp = path + ".tmp";
+  removeStaleTemporary(tmp);
   const auto fail = [&](const char* what) {
     const std::string msg = std::string(what) + " " + tmp + ": " + std::strerror(errno);
     ::unlink(tmp.c_str());
     throw std::runtime_error(msg);
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot create " + tmp + ": " + std::strerror(errno));
   std::size_t done = 0;
   while (done < text.size()) {
@@ -193,7 +195,12 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     done += std::size_t(k);
   }
   if (::close(fd) != 0) fail("cannot close");
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(("cannot rename to " + path + ":").c_str());
+  try {
+    renameInto(tmp, path, replace);
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
 }
 
 } // namespace vedo::host

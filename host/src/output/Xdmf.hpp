@@ -30,6 +30,7 @@ std::string xdmfContactsText(const std::string& h5Name, std::uint64_t bodies,
 
 // Writes `text` to `path` through a temporary beside it and a rename, so a
 // reader (or a crash) sees either the old file or the new one, never half.
-void writeFileAtomically(const std::string& path, const std::string& text);
+// Without replace an existing `path` is left alone and the call throws.
+void writeFileAtomically(const std::string& path, const std::string& text, bool replace = true);
 
 } // namespace vedo::host

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -64,7 +65,7 @@ void PluginLoader::addSearchDir(const std::string& dir) {
   dirs_.push_back(dir);
 }
 
-std::vector<std::string> PluginLoader::searchDirs() const {
+std::vector<std::string> PluginLoader::userDirs() const {
   std::vector<std::string> d = dirs_;
   if (const char* env = std::getenv("VEDO_PLUGIN_PATH")) {
     std::stringstream s(env);
@@ -72,6 +73,11 @@ std::vector<std::string> PluginLoader::searchDirs() const {
     while (std::getline(s, item, ':'))
       if (!item.empty()) d.push_back(item);
   }
+  return d;
+}
+
+std::vector<std::string> PluginLoader::searchDirs() const {
+  std::vector<std::string> d = userDirs();
   // Beside the binary: <prefix>/bin/vedo-sim -> <prefix>/lib/vedo/plugins; in
   // the build tree the plugins sit in <build>/lib/vedo/plugins likewise.
   try {
@@ -91,17 +97,40 @@ std::vector<std::string> PluginLoader::searchDirs() const {
   return unique;
 }
 
+bool PluginLoader::isPath(const std::string& nameOrPath) {
+  return nameOrPath.find('/') != std::string::npos ||
+         (nameOrPath.size() > 3 && nameOrPath.substr(nameOrPath.size() - 3) == ".so");
+}
+
+std::string PluginLoader::nameOfPath(const std::string& path) {
+  std::string f = fs::path(path).filename().string();
+  if (f.size() > 3 && f.substr(f.size() - 3) == ".so") f.resize(f.size() - 3);
+  for (const char* prefix : {"libvedo-", "vedo-"})
+    if (f.rfind(prefix, 0) == 0) {
+      f = f.substr(std::strlen(prefix));
+      break;
+    }
+  // A name is looked up as vedo-NAME.so in the plugin folders: no path parts.
+  if (f.empty() || f == "." || f == ".." || f.find('/') != std::string::npos) return "";
+  return f;
+}
+
+std::string PluginLoader::resolvePath(const std::string& nameOrPath, const SourceLoc& where,
+                                      const std::string& baseDir) const {
+  fs::path p = nameOrPath;
+  std::error_code ec;
+  if (p.is_relative() && !baseDir.empty() && fs::exists(fs::path(baseDir) / p, ec))
+    p = fs::path(baseDir) / p;
+  if (!fs::exists(p, ec))
+    throw InputError(where, "plugin file '" + nameOrPath + "' does not exist");
+  if (!fs::is_regular_file(p, ec))
+    throw InputError(where, "plugin file '" + nameOrPath + "' is not a regular file");
+  return fs::absolute(p).lexically_normal().string();
+}
+
 const LoadedPlugin& PluginLoader::load(const std::string& nameOrPath, const SourceLoc& where,
                                        const std::string& baseDir) {
-  const bool isPath = nameOrPath.find('/') != std::string::npos ||
-                      (nameOrPath.size() > 3 && nameOrPath.substr(nameOrPath.size() - 3) == ".so");
-  if (isPath) {
-    fs::path p = nameOrPath;
-    if (p.is_relative() && !baseDir.empty() && fs::exists(fs::path(baseDir) / p))
-      p = fs::path(baseDir) / p;
-    if (!fs::exists(p)) throw InputError(where, "plugin file '" + nameOrPath + "' does not exist");
-    return loadFile(fs::absolute(p).lexically_normal().string());
-  }
+  if (isPath(nameOrPath)) return loadFile(resolvePath(nameOrPath, where, baseDir));
   for (const auto& l : loaded_)
     if (l.name == nameOrPath) return l;
   std::vector<std::string> seenNames;

@@ -33,6 +33,15 @@ public:
   // (colon-separated), then the folder beside the installed binary.
   void addSearchDir(const std::string& dir);
   std::vector<std::string> searchDirs() const;
+  // The folders the user named (--plugin-path, VEDO_PLUGIN_PATH), to warn of missing ones.
+  std::vector<std::string> userDirs() const;
+  // An entry with a '/' or ending in ".so" names a library by path.
+  static bool isPath(const std::string& nameOrPath);
+  // The plugin name a path stands for: ".../vedo-walls.so" -> "walls"; "" if none.
+  static std::string nameOfPath(const std::string& path);
+  // The absolute path load() would open for an entry that is a path.
+  std::string resolvePath(const std::string& path, const SourceLoc& where,
+                          const std::string& baseDir = "") const;
   // A plugin by name ("walls" -> vedo-walls.so in the search path) or by path
   // (relative to baseDir). Throws InputError (at `where`) or PluginError.
   const LoadedPlugin& load(const std::string& nameOrPath, const SourceLoc& where,

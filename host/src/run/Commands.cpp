@@ -1,4 +1,5 @@
 #include "run/Commands.hpp"
+#include "run/OutputChoice.hpp"
 
 #include "output/ResultWriter.hpp"
 #include "plugins/PluginLoader.hpp"
@@ -28,22 +29,70 @@ extern "C" void onSignal(int) {
   gInterrupt.store(1);
 }
 
+// Where a scenario's plugin entries come from decides what a path among them
+// may do (README, "Trust model"): naming a library by path runs its code.
+enum class PluginSource {
+  Scenario,        // run SCENARIO: a path is loaded, and said so first
+  CheckedScenario, // check SCENARIO: a path is refused unless --allow-plugin-paths
+  ResultFile,      // run --restart FILE: a path is replaced by its name in the trusted path
+};
+
+void warnMissingPluginDirs(const PluginLoader& loader) {
+  for (const auto& d : loader.userDirs()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(d, ec))
+      std::fprintf(stderr, "vedo-sim: warning: plugin folder '%s' %s\n", d.c_str(),
+                   std::filesystem::exists(d, ec) ? "is not a folder" : "does not exist");
+  }
+}
+
 // Loads the scenario's plugins (in its order) after the kernel built-ins;
 // `text` is the scenario's text when it does not come from o.scenario (a restart).
 void loadScenarioPlugins(const Options& o, Registry& reg, PluginLoader& loader,
-                         const std::string& scenarioPath, const std::string* text = nullptr) {
+                         const std::string& scenarioPath, PluginSource source,
+                         const std::string* text = nullptr) {
   registerBuiltins(reg);
   for (const auto& d : o.pluginDirs) loader.addSearchDir(d);
+  warnMissingPluginDirs(loader);
   std::vector<PluginEntry> entries =
       text ? readPluginEntriesText(*text, scenarioPath) : readPluginEntries(scenarioPath);
+  bool fromCommandLine = false;
   if (!o.pluginOrder.empty()) {
     entries.clear();
     for (const auto& n : o.pluginOrder) entries.push_back({n, SourceLoc{"--plugin-order", 0, 0}});
+    fromCommandLine = true;
   }
   const std::string base = fs::path(scenarioPath).parent_path().string();
   for (const auto& e : entries) {
+    std::string name = e.name;
+    if (PluginLoader::isPath(name)) {
+      if (source == PluginSource::ResultFile && !fromCommandLine) {
+        // Never code from a path a data file names: the plugin of that name
+        // from the path the user installed.
+        name = PluginLoader::nameOfPath(e.name);
+        if (name.empty())
+          throw InputError(e.loc, "the result file names plugin '" + e.name +
+                                      "' by path; a restart loads plugins by name from the "
+                                      "plugin path only, and no name can be taken from it");
+        std::fprintf(stderr,
+                     "vedo-sim: the result file names plugin '%s' by path; a restart loads "
+                     "'%s' from the plugin path instead\n",
+                     e.name.c_str(), name.c_str());
+      } else if (source == PluginSource::CheckedScenario && !fromCommandLine &&
+                 !o.allowPluginPaths) {
+        throw InputError(e.loc, "plugin '" + e.name +
+                                    "' is named by path, and loading a library runs its code: "
+                                    "check loads plugins by name from the plugin path only; give "
+                                    "--allow-plugin-paths to load it, or install it in the "
+                                    "plugin path and name it '" +
+                                    PluginLoader::nameOfPath(e.name) + "'");
+      } else {
+        std::fprintf(stderr, "vedo-sim: loading plugin library %s (named by path at %s)\n",
+                     loader.resolvePath(e.name, e.loc, base).c_str(), e.loc.str().c_str());
+      }
+    }
     try {
-      loader.load(e.name, e.loc, base);
+      loader.load(name, e.loc, base);
     } catch (const PluginError& err) {
       // A library that exists but is refused is reported at its entry too.
       throw InputError(e.loc, err.what());
@@ -90,31 +139,25 @@ void printMeasurements(const std::vector<NamedMeasurement>& ms) {
   }
 }
 
-std::string defaultOutput(const Options& o, const DOWorld& w) {
-  if (!o.output.empty()) return o.output;
-  if (!o.restart.empty()) {
-    const fs::path p(o.restart);
-    return (p.parent_path() / (p.stem().string() + "-restart.h5")).string();
-  }
-  if (!w.system.outputFile.empty()) return w.system.outputFile;
-  return fs::path(o.scenario).stem().string() + ".h5";
-}
-
 } // namespace
 
 int runCommand(const Options& o) {
+  // The output first: a run that could not keep its results does no work.
+  OutputTarget target = chooseOutput(o);
+  checkOutputTarget(target);
   Registry reg;
   PluginLoader loader(reg);
   DOWorld world;
   RestartSource restart;
   if (o.restart.empty()) {
-    loadScenarioPlugins(o, reg, loader, o.scenario);
+    loadScenarioPlugins(o, reg, loader, o.scenario, PluginSource::Scenario);
     world = readScenario(o.scenario, reg);
   } else {
     // The scenario as the run had it (embedded in the file); data files it
     // names are relative to where it was read from.
     restart = readRestartSource(o.restart);
-    loadScenarioPlugins(o, reg, loader, restart.scenarioFile, &restart.scenarioText);
+    loadScenarioPlugins(o, reg, loader, restart.scenarioFile, PluginSource::ResultFile,
+                        &restart.scenarioText);
     const std::string dir = fs::path(restart.scenarioFile).parent_path().string();
     world =
         readScenarioText(restart.scenarioText, restart.scenarioFile, dir.empty() ? "." : dir, reg);
@@ -129,11 +172,17 @@ int runCommand(const Options& o) {
                    (unsigned long long)frame, o.restart.c_str(),
                    (unsigned long long)sim.stepIndex(), double(sim.time()));
   }
-  const std::string out = defaultOutput(o, world);
-  if (!o.restart.empty() && fs::exists(out) && fs::equivalent(out, o.restart))
-    throw InputError(SourceLoc{o.restart, 0, 0},
-                     "a restart cannot write into the file it restarts from; give --output");
-  ResultWriter writer(out, sim, loader.describe());
+  // The reader's name, should the light read of chooseOutput have missed it;
+  // checked again, as the files may have changed since.
+  if (o.output.empty() && o.restart.empty() && world.system.outputFile != target.path) {
+    target.path = world.system.outputFile;
+    target.where = world.system.outputLoc;
+  }
+  checkOutputTarget(target);
+  const std::string out = target.path;
+  ResultOptions ro;
+  ro.overwrite = o.overwrite;
+  ResultWriter writer(out, sim, loader.describe(), ro);
   for (auto& m : a.measurements) writer.addMeasurement(m.name, m.type, *m.measurement);
   Progress progress(o.quiet                  ? ProgressMode::Never
                     : o.progress == "always" ? ProgressMode::Always
@@ -164,6 +213,22 @@ int runCommand(const Options& o) {
     else
       std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
     code = kExitFault;
+  } catch (const std::exception& e) {
+    // A failed write (a full disk, an HDF5 error) or another error of the
+    // run: what was flushed before stays readable.
+    progress.finish(sim);
+    std::string closing;
+    try {
+      writer.close();
+    } catch (const std::exception& c) {
+      closing = c.what();
+    }
+    std::fprintf(stderr, "vedo-sim: error: %s\n", e.what());
+    if (!closing.empty()) std::fprintf(stderr, "vedo-sim: error: %s\n", closing.c_str());
+    if (obs.anyFrame)
+      std::fprintf(stderr, "vedo-sim: the frames written up to t = %g s are kept in %s\n",
+                   obs.lastFrameTime, out.c_str());
+    code = kExitInput;
   }
   std::signal(SIGINT, prevInt);
   std::signal(SIGTERM, prevTerm);
@@ -211,9 +276,10 @@ int runCommand(const Options& o) {
 }
 
 int checkCommand(const Options& o) {
+  checkOutputTarget(chooseOutput(o));
   Registry reg;
   PluginLoader loader(reg);
-  loadScenarioPlugins(o, reg, loader, o.scenario);
+  loadScenarioPlugins(o, reg, loader, o.scenario, PluginSource::CheckedScenario);
   DOWorld world = readScenario(o.scenario, reg);
   validate(world, reg);
   std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n",
@@ -254,6 +320,7 @@ int pluginsCommand(const Options& o) {
   registerBuiltins(reg);
   PluginLoader loader(reg);
   for (const auto& d : o.pluginDirs) loader.addSearchDir(d);
+  warnMissingPluginDirs(loader);
   loader.loadAll();
   std::printf("plugin search path:\n");
   for (const auto& d : loader.searchDirs()) std::printf("  %s\n", d.c_str());

@@ -16,6 +16,8 @@ struct Options {
   std::vector<std::string> pluginOrder; // (tests) reorder the scenario's plugin list
   std::string restart;                  // continue the run of this result file
   long long restartFrame = -1;          // its frame; -1: the last restart point
+  bool overwrite = false;               // replace an existing result file and its sidecars
+  bool allowPluginPaths = false;        // check: load plugins a scenario names by path
 };
 
 // Exit codes.
