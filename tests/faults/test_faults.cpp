@@ -168,7 +168,9 @@ objects:
   - {model: bead, position: [0, 0, 0]}
 )");
     for (const char* command : {"check", "run"}) {
-      const auto r = test::vedoSim({command, "--quiet", scenario}, dir.path().string());
+      // check loads a library named by path only when asked (Trust model).
+      const auto r = test::vedoSim({command, "--quiet", "--allow-plugin-paths", scenario},
+                                   dir.path().string());
       INFO(bad << " / " << command << ": " << r.all());
       CHECK(r.signal == 0);
       CHECK(r.code == 1);
