@@ -62,6 +62,7 @@ struct alignas(128) Simulation::ThreadScratch {
   alignas(128) std::atomic<std::uint64_t> contactsDone{0};
   std::atomic<std::uint64_t> motionDone{0};
   bool stopX = false, stopY = false, movedY = false;
+  bool stopAsked = false; // the master's reading of the stop flag, for all threads alike
   bool anyRemote = false; // remote is not empty: its owners must read it
   char padding[128 - 2 * sizeof(std::atomic<std::uint64_t>) - 4 * sizeof(bool)];
 };

@@ -686,6 +686,7 @@ void Simulation::advance(std::uint64_t n) {
   bool fused = false; // the bodies wait for the second half kick of the last round
   std::uint64_t done = 0;
   while (done < n) {
+    if (done > 0 && stopRequested()) break; // an interrupt: end after the step taken
     if (part_->nt == 1 || isCheckpointStep()) {
       round(fused);
       ++done;
@@ -728,9 +729,11 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
     // Each thread's own time in each phase; a wait at a barrier counts to the
     // phase the others are finishing. The timers get the means over threads.
     double tMotion = 0, tContact = 0, tWatch = 0;
+    bool interrupt = false; // the stop flag as the master read it at the last barrier
     for (std::uint64_t r = 0; r < maxRounds; ++r) {
       // Leaving a checkpointed state needs the canonical rebuild: not here.
-      if (r > 0 && checkpointing_ && isOutputStepAt(s)) break;
+      // An interrupt ends the region here too, with the last round complete.
+      if (r > 0 && (interrupt || (checkpointing_ && isOutputStepAt(s)))) break;
       const Half half = (r > 0 || fusedStart) ? Half::SecondThenFirst : Half::First;
       auto tm = StepClock::now();
       // Inner bodies: their impacts are complete and nobody else reads them.
@@ -787,11 +790,15 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
         tContact += std::chrono::duration<double>(tf - tm).count();
         tm = tf;
       }
+      // One reading of the stop flag for all: threads reading it themselves
+      // could disagree and leave the region at different rounds.
+      if (master) S.stopAsked = stopRequested();
       // A barrier: every thread's bodies have moved (and the master has taken
       // the totals) before anyone reads positions again.
       S.motionDone.store(r + 1, std::memory_order_release);
       for (int o = 0; o < nt; ++o)
         if (o != tid) awaitCount(scratch_[std::size_t(o)]->motionDone, r + 1);
+      interrupt = scratch_[0]->stopAsked;
       bool moved = false;
       bool stop = false;
       for (int o = 0; o < nt; ++o) {

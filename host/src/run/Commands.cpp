@@ -107,6 +107,7 @@ public:
     const auto t0 = std::chrono::steady_clock::now();
     w_.write(s);
     lastFrameTime = s.time();
+    lastFrameStep = s.stepIndex();
     anyFrame = true;
     outputSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -114,6 +115,7 @@ public:
   bool stopRequested() const override { return gInterrupt.load() != 0; }
   double outputSeconds = 0;
   double lastFrameTime = 0;
+  std::uint64_t lastFrameStep = 0;
   bool anyFrame = false;
 
 private:
@@ -198,6 +200,7 @@ int runCommand(const Options& o) {
   auto prevInt = std::signal(SIGINT, onSignal);
   auto prevTerm = std::signal(SIGTERM, onSignal);
   const std::uint64_t step0 = sim.stepIndex();
+  sim.setStopFlag(&gInterrupt); // read every step, not between batches of steps
   progress.start(sim);
   int code = kExitOk;
   try {
@@ -230,11 +233,14 @@ int runCommand(const Options& o) {
                    obs.lastFrameTime, out.c_str());
     code = kExitInput;
   }
+  sim.setStopFlag(nullptr);
   std::signal(SIGINT, prevInt);
   std::signal(SIGTERM, prevTerm);
   if (code != kExitOk) return code;
   const bool interrupted = gInterrupt.load() != 0;
-  if (interrupted) obs.sample(sim); // keep the state reached
+  // Keep the state reached, unless this very step's frame was just written
+  // (an interrupt landing on an output step): no duplicate frame.
+  if (interrupted && !(obs.anyFrame && obs.lastFrameStep == sim.stepIndex())) obs.sample(sim);
   progress.finish(sim);
   writer.close();
   const double wall = progress.wallSeconds();

@@ -9,6 +9,7 @@
 #include "vedo/DiscreteObjectType.hpp"
 #include "vedo/InteractionGroup.hpp"
 #include "vedo/MotionLaw.hpp"
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -105,6 +106,14 @@ public:
   // the first half of the next step: the state is for the message, not for
   // continuing or writing.
   void advance(std::uint64_t n);
+  // A flag (set by the host's SIGINT/SIGTERM handler) read before every step
+  // of advance(): once non-zero, advance() returns after the step under way,
+  // with the state complete. One relaxed load per step; the steps taken are
+  // the same as without the flag, so results do not change.
+  void setStopFlag(const std::atomic<int>* flag) { stopFlag_ = flag; }
+  bool stopRequested() const {
+    return stopFlag_ && stopFlag_->load(std::memory_order_relaxed) != 0;
+  }
   // Called once after assembly: neighbour lists and impacts at t0.
   void initialize();
 
@@ -253,6 +262,7 @@ private:
   std::uint64_t capturedStep_ = ~std::uint64_t(0);
   bool zone_ = false;
   bool midStep_ = false; // between the first and the second half of a step
+  const std::atomic<int>* stopFlag_ = nullptr;
   Vec3 zoneLo_ = Vec3::Zero(), zoneHi_ = Vec3::Zero();
   std::uint64_t removed_ = 0;
   RelaxReport relax_;
