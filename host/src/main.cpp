@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <set>
 #include <string>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -17,16 +18,17 @@ const char* kUsage =
     "usage: vedo-sim run [options] SCENARIO.yaml     simulate; writes HDF5 + XDMF\n"
     "       vedo-sim run [options] --restart FILE.h5 continue a run from its last checkpoint\n"
     "       vedo-sim check [options] SCENARIO.yaml   validate a scenario without running it\n"
-    "       vedo-sim plugins [options]               list plugins, what they register, parameters\n"
-    "options:\n"
+    "       vedo-sim plugins [options] [NAME]        list plugins (or plugin NAME), what they\n"
+    "                                                register, parameters\n"
+    "options (--opt=value works too; each at most once, but --plugin-path):\n"
     "  --plugin-path DIR     look for plugins in DIR first (repeatable)\n"
-    "  --output FILE         result file (overrides system.output.file)\n"
+    "  -o, --output FILE     result file (overrides system.output.file)\n"
     "  --overwrite           replace an existing result file and its .xmf sidecars\n"
     "                        (without it, run and check refuse an existing output)\n"
     "  --allow-plugin-paths  check: load plugins the scenario names by path (that runs\n"
     "                        their code; run always loads them and says so first)\n"
     "  --progress MODE       auto (default: a live line on a terminal), always, never\n"
-    "  --quiet               no progress, no banner\n"
+    "  -q, --quiet           no progress, no banner\n"
     "  --plugin-order A,B,C  load plugins in this order instead of the scenario's\n"
     "  --restart FILE        continue the run of FILE (written with output: {checkpoint: true});\n"
     "                        the output defaults to <FILE>-restart.h5\n"
@@ -60,12 +62,37 @@ int main(int argc, char** argv) {
   Options o;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return usage("no command given");
+  std::set<std::string> seen; // options given so far: a repeated one is an error
   for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
+    // "--output=x.h5" is "--output x.h5"; "-o" and "-q" are short for
+    // --output and --quiet.
+    std::string a = args[k];
+    std::string inlineValue;
+    bool hasInline = false;
+    if (a.rfind("--", 0) == 0) {
+      if (const auto eq = a.find('='); eq != std::string::npos) {
+        inlineValue = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        hasInline = true;
+      }
+    } else if (a == "-o") {
+      a = "--output";
+    } else if (a == "-q") {
+      a = "--quiet";
+    }
     auto value = [&](const char* what) -> std::string {
+      if (hasInline) {
+        if (inlineValue.empty()) throw std::runtime_error(a + "= needs " + what);
+        return inlineValue;
+      }
       if (k + 1 >= args.size()) throw std::runtime_error(std::string(a) + " needs " + what);
       return args[++k];
     };
+    static const std::set<std::string> kFlags{"--overwrite", "--allow-plugin-paths", "--quiet",
+                                              "--help", "--version"};
+    if (hasInline && kFlags.count(a)) return usage(a + " takes no value");
+    if (a.size() > 1 && a[0] == '-' && a != "--plugin-path" && !seen.insert(a).second)
+      return usage(a + " is given twice; give it once");
     try {
       if (a == "-h" || a == "--help") {
         std::printf("%s", kUsage);

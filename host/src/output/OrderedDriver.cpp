@@ -116,7 +116,6 @@ void markOnDisk(OrderedFile& f, haddr_t a, haddr_t b) {
 
 herr_t readAt(H5FD_t* file, H5FD_mem_t, hid_t, haddr_t addr, size_t size, void* buffer);
 
-// Writes the held metadata in the order of the header comment.
 void breakFile(OrderedFile& f, const char* what, int err) {
   if (f.broken) return;
   f.broken = true;
@@ -143,6 +142,7 @@ herr_t commit(OrderedFile& f) {
   return r;
 }
 
+// Writes the held metadata in the order of the header comment.
 herr_t commitHeld(OrderedFile& f) {
   if (f.held.empty()) return 0;
   std::size_t index = 0;

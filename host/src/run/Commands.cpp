@@ -10,6 +10,7 @@
 #include "vedo/Assembler.hpp"
 #include "vedo/Error.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -332,6 +333,18 @@ int pluginsCommand(const Options& o) {
   for (const auto& d : loader.searchDirs()) std::printf("  %s\n", d.c_str());
   std::vector<std::pair<std::string, std::string>> owners{{"kernel", "(built into libvedo-sdk)"}};
   for (const auto& l : loader.loaded()) owners.push_back({l.name, l.version + "  " + l.path});
+  // `vedo-sim plugins NAME`: that plugin only.
+  if (!o.scenario.empty()) {
+    std::vector<std::string> names;
+    for (const auto& ow : owners) names.push_back(ow.first);
+    const auto keep = std::find(names.begin(), names.end(), o.scenario);
+    if (keep == names.end()) {
+      std::fprintf(stderr, "vedo-sim: no plugin '%s' in the plugin path; %s\n", o.scenario.c_str(),
+                   suggest(o.scenario, names).c_str());
+      return kExitInput;
+    }
+    owners = {owners[std::size_t(keep - names.begin())]};
+  }
   for (const auto& [name, where] : owners) {
     std::printf("\n%s  %s\n", name.c_str(), where.c_str());
     printFamily(reg.shapes, name, "shape");
