@@ -1,6 +1,8 @@
 #!/bin/sh
 # vedo-plot on a small mattress run: every sub-command writes a non-empty PNG,
-# and a bad dataset name fails. Usage: test_vedo_plot.sh SOURCE_DIR BINARY_DIR
+# a bad dataset name fails, and check_figures.py checks units on every axis,
+# readable legends, round contour steps, no overlapping labels, vector PDF/SVG
+# and 300 dpi PNG. Usage: test_vedo_plot.sh SOURCE_DIR BINARY_DIR
 # Exits 77 (skip) when python3-h5py or python3-matplotlib is missing.
 set -eu
 src=$1
@@ -61,4 +63,10 @@ png series.png
 if "$plot" series run.h5 no_such_dataset -o bad.png 2>/dev/null; then fail "bad dataset accepted"; fi
 [ ! -e bad.png ] || fail "bad.png written"
 if "$plot" snapshot run.h5 --groups green -o bad.png 2>/dev/null; then fail "bad group accepted"; fi
+if "$plot" series run.h5 -o bad.jpeg 2>/dev/null; then fail "unknown figure format accepted"; fi
+[ ! -e bad.jpeg ] || fail "bad.jpeg written"
+# No overlap warnings from any figure kind.
+"$plot" snapshot run.h5 --projection xz --times 0:0.1:6 --walls -o warn.pdf 2> warn.txt
+if [ -s warn.txt ]; then cat warn.txt; fail "vedo-plot warned"; fi
+/usr/bin/python3 "$src/tests/plot/check_figures.py" "$plot" run.h5
 echo "vedo-plot: all figures written"
