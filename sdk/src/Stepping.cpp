@@ -675,6 +675,7 @@ void Simulation::round(bool fusedStart) {
   moveBodies(fusedStart ? Half::SecondThenFirst : Half::First);
   t_ = Scalar(step_ + 1) * dt_;
   ++step_;
+  bodySteps_ += bodies.size(); // those moved, before the zone removes any
   refreshNeighbours(canonical, canonical);
   computeImpacts();
   checkOverlap(true);
@@ -833,6 +834,7 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
   // The threads' motion sums in thread order: the same in every run.
   for (int k = 0; k < nt; ++k) exchanged_ += scratch_[std::size_t(k)]->exchanged;
   step_ = step0 + rounds;
+  bodySteps_ += rounds * bodies.size(); // no body leaves inside the region
   t_ = rounds ? Scalar(step_) * dt_ : t0;
   midStep_ = true;
   for (int k = 0; k < nt; ++k) {

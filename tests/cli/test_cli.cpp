@@ -247,6 +247,50 @@ interactions:
   CHECK(resultFrames(dir.file("blowup.h5")) >= 2);
 }
 
+TEST_CASE("the run summary: particle-steps of the bodies stepped, total energy and its balance") {
+  TempDir dir("vedo-cli");
+  // Two beads of m = 2500 * 4/3 pi (1e-3)^3 kg in free fall, no contacts. The
+  // lower one starts at -1 m/s and leaves the zone (z < -0.05) at t = 9.553e-3 s
+  // (-0.04 - t - 4.905 t^2 = -0.05), in step 96 of 1000.
+  const auto f = dir.write("fall.yaml", R"(vedo: 1
+plugins: [spheres]
+system:
+  dt: 1.0e-4
+  end_time: 0.1
+  output: {file: fall.h5, every: 0.05}
+  fields: [{type: gravity, g: [0, 0, -9.81]}]
+  zone: {lo: [-1, -1, -0.05], hi: [1, 1, 1]}
+models:
+  bead: {shape: sphere, radius: 1.0e-3, density: 2500}
+objects:
+  - {model: bead, position: [0, 0, 0.5]}
+  - {model: bead, position: [0.1, 0, -0.04], velocity: [0, 0, -1]}
+)");
+  const auto r = vedoSim({"run", "--quiet", f}, dir.path().string());
+  INFO(r.all());
+  REQUIRE(r.code == 0);
+  std::smatch m;
+  REQUIRE(
+      std::regex_search(r.out, m, std::regex("particle-steps/s \\(([0-9]+) particle-steps\\)")));
+  // 1000 steps of the upper bead and the 96 of the lower one (it goes at the
+  // first neighbour rebuild past the zone; the skin is crossed every ~2 steps),
+  // not 1000 x the one body left.
+  const long n = std::stol(m[1]);
+  CHECK(n >= 1096);
+  CHECK(n <= 1100);
+  // Left: the upper bead's m g z at rest (constant acceleration: velocity
+  // Verlet keeps this energy to round-off), and the leaver's energy booked as
+  // exchanged, so the balance closes.
+  const double mass = 2500 * 4.0 / 3.0 * 3.141592653589793 * 1e-9;
+  const std::regex balance("energy balance: total ([-0-9.e+]+) J \\(start ([-0-9.e+]+) J\\), "
+                           "exchanged ([-0-9.e+]+) J, error ([-0-9.e+]+) J \\(([-0-9.e+]+) %");
+  REQUIRE(std::regex_search(r.out, m, balance));
+  CHECK(std::stod(m[1]) == Approx(mass * 9.81 * 0.5).epsilon(1e-5));
+  CHECK(std::stod(m[2]) == Approx(mass * 9.81 * (0.5 - 0.04) + 0.5 * mass).epsilon(1e-5));
+  CHECK(std::stod(m[3]) < 0);
+  CHECK(std::abs(std::stod(m[5])) < 1e-6);
+}
+
 TEST_CASE("Ctrl-C stops a run with exit code 130 and keeps the frames so far") {
   TempDir dir("vedo-cli");
   // 2 000 beads falling for far longer than the test waits.

@@ -113,6 +113,28 @@ TEST_CASE("zone of interest: leavers are removed, the rest runs as if they never
   CHECK(with.energies().exchanged < 0);
 }
 
+TEST_CASE("zone of interest: bodySteps sums the bodies each step moved, in fused runs too") {
+  // Step by step, the count before a step is the count that step moves (the
+  // zone removes leavers at the rebuild after the motion).
+  Assembly single = test::harness().assemble(scene(true));
+  Assembly fused = test::harness().assemble(scene(true));
+  Simulation& s1 = *single.simulation;
+  Simulation& s2 = *fused.simulation;
+  std::uint64_t expected = 0;
+  for (int k = 0; k < 10000; ++k) {
+    expected += s1.bodies.size();
+    s1.advance(1);
+  }
+  s2.advance(10000);
+  REQUIRE(s1.removedCount() == 6);
+  CHECK(s1.bodySteps() == expected);
+  CHECK(s2.bodySteps() == expected);
+  // Between the final count times the steps and the initial one: the leavers
+  // were stepped until they left.
+  CHECK(expected > 10000u * 6u);
+  CHECK(expected < 10000u * 12u);
+}
+
 TEST_CASE("zone of interest: bodies placed outside go at once; walls outside stay") {
   std::ostringstream y;
   y << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"

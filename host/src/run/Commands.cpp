@@ -9,6 +9,7 @@
 #include "vedo/Assembler.hpp"
 #include "vedo/Error.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -71,6 +72,25 @@ private:
   ResultWriter& w_;
   Progress& p_;
 };
+
+// Total = kinetic + potential + elastic; what contacts dissipated left it and
+// what motion laws and the zone exchanged (work on the bodies) entered it, so
+// total + dissipated - exchanged keeps its start value up to the integration
+// error, printed absolute and relative to the largest energy in the balance.
+void printEnergyBalance(const Energies& e0, const Energies& e) {
+  const double start = double(e0.total() + e0.dissipated - e0.exchanged);
+  const double now = double(e.total() + e.dissipated - e.exchanged);
+  const double scale =
+      std::max({std::abs(double(e0.total())), std::abs(double(e.total())),
+                double(e.dissipated - e0.dissipated), std::abs(double(e.exchanged - e0.exchanged)),
+                double(e0.kineticTranslational + e0.kineticRotational),
+                double(e.kineticTranslational + e.kineticRotational)});
+  std::printf("  energy balance: total %.6g J (start %.6g J), exchanged %.6g J, error %.3g J",
+              double(e.total()), double(e0.total()), double(e.exchanged - e0.exchanged),
+              now - start);
+  if (scale > 0) std::printf(" (%.3g %% of %.6g J)", 100 * std::abs(now - start) / scale, scale);
+  std::printf("\n");
+}
 
 // "  measurement discharged: mass = 1.2 kg, time_to_fraction = 3.4 s"
 void printMeasurements(const std::vector<NamedMeasurement>& ms) {
@@ -148,7 +168,8 @@ int runCommand(const Options& o) {
         double(sim.dt()), sim.threads(), out.c_str());
   auto prevInt = std::signal(SIGINT, onSignal);
   auto prevTerm = std::signal(SIGTERM, onSignal);
-  const std::uint64_t step0 = sim.stepIndex();
+  const std::uint64_t step0 = sim.stepIndex(), bodySteps0 = sim.bodySteps();
+  const Energies e0 = sim.energies();
   progress.start(sim);
   int code = kExitOk;
   try {
@@ -174,12 +195,15 @@ int runCommand(const Options& o) {
   writer.close();
   const double wall = progress.wallSeconds();
   const std::uint64_t steps = sim.stepIndex() - step0;
-  const double pss = wall > 0 ? double(steps) * double(sim.bodies.size()) / wall : 0;
+  // The bodies each step moved: the zone of interest removes bodies on the way.
+  const std::uint64_t bodySteps = sim.bodySteps() - bodySteps0;
+  const double pss = wall > 0 ? double(bodySteps) / wall : 0;
   const auto& tm = sim.timers();
   const Energies e = sim.energies();
-  std::printf("%s: %llu steps, t = %.6g s, wall %.3f s, %.4g particle-steps/s\n",
-              interrupted ? "interrupted" : "done", (unsigned long long)steps, double(sim.time()),
-              wall, pss);
+  std::printf(
+      "%s: %llu steps, t = %.6g s, wall %.3f s, %.4g particle-steps/s (%llu particle-steps)\n",
+      interrupted ? "interrupted" : "done", (unsigned long long)steps, double(sim.time()), wall,
+      pss, (unsigned long long)bodySteps);
   std::printf("  bodies %zu, contacts %llu, interaction instances %llu, neighbour rebuilds %llu, "
               "threads %d\n",
               sim.bodies.size(), (unsigned long long)sim.contactCount(),
@@ -205,6 +229,7 @@ int runCommand(const Options& o) {
               "dissipated %.6g J\n",
               double(e.kineticTranslational), double(e.kineticRotational), double(e.potential),
               double(e.elastic), double(e.dissipated));
+  printEnergyBalance(e0, e);
   printMeasurements(a.measurements);
   std::printf("  output: %s\n", out.c_str());
   return interrupted ? kExitInterrupted : kExitOk;

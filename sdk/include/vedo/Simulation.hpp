@@ -185,6 +185,9 @@ public:
   const Vec3& zoneLo() const { return zoneLo_; }
   const Vec3& zoneHi() const { return zoneHi_; }
   std::uint64_t removedCount() const { return removed_; }
+  // Sum over the steps run by this object of the bodies each step moved: the
+  // work done, where the zone of interest shrinks the count (not checkpointed).
+  std::uint64_t bodySteps() const { return bodySteps_; }
   // Keeps only the bodies at the listed indices (in that order); the id map,
   // the models' body lists and the bonds follow. Pair lists are rebuilt by the
   // caller (refreshNeighbours).
@@ -255,6 +258,7 @@ private:
   bool midStep_ = false; // between the first and the second half of a step
   Vec3 zoneLo_ = Vec3::Zero(), zoneHi_ = Vec3::Zero();
   std::uint64_t removed_ = 0;
+  std::uint64_t bodySteps_ = 0;
   RelaxReport relax_;
   bool checkpointing_ = false;
   // Set by restore() (one entry per group): the history the next rebuild
