@@ -41,3 +41,8 @@ set_tests_properties(vedo-plot PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # A tiny run of the benchmark comparison (the peers are skipped if absent).
 add_test(NAME bench-smoke COMMAND ${PROJECT_SOURCE_DIR}/bench/smoke.sh $<TARGET_FILE:vedo-sim>)
 set_tests_properties(bench-smoke PROPERTIES TIMEOUT 600)
+
+# Every shipped scenario, a few steps of it, opened with ParaView's pvpython
+# (skipped without ParaView).
+add_test(NAME paraview-scenarios COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/paraview_scenarios.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:vedo-sim>)
+set_tests_properties(paraview-scenarios PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77)

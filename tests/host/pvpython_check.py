@@ -19,7 +19,8 @@ except ImportError:  # older ParaView without the Xdmf3 readers
 
 path, n, t = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 first = [float(v) for v in sys.argv[4:7]] if len(sys.argv) >= 7 else None
-expected = {"radius": 1, "diameter": 1, "id": 1, "group": 1, "velocity": 3, "angular_velocity": 3}
+expected = {"radius": 1, "diameter": 1, "id": 1, "group": 1, "model": 1, "shape": 1, "velocity": 3,
+            "angular_velocity": 3, "orientation": 4}
 
 
 def check(name, reader):
@@ -47,10 +48,27 @@ def check(name, reader):
         p = data.GetPoint(0)
         if max(abs(p[i] - first[i]) for i in range(3)) > 1e-12:
             return "%s: first point %s, expected %s" % (name, p, first)
+    # The name tables as field data: "group: NAME" = index, for every index used.
+    fd = data.GetFieldData()
+    names = {}
+    for i in range(fd.GetNumberOfArrays()):
+        kind, _, label = (fd.GetArrayName(i) or "").partition(": ")
+        if label:
+            names[(kind, int(fd.GetArray(i).GetTuple1(0)))] = label
+    for kind in ("group", "model", "shape"):
+        a = pd.GetArray(kind)
+        for k in range(a.GetNumberOfTuples()):
+            if (kind, int(a.GetTuple1(k))) not in names:
+                return "%s: no field-data name for %s %d (has %s)" % (
+                    name, kind, int(a.GetTuple1(k)), sorted(names.items()))
+    q = pd.GetArray("orientation").GetTuple4(0)
+    if abs(sum(c * c for c in q) - 1) > 1e-9:
+        return "%s: orientation %s is not a unit quaternion" % (name, q)
     r, d = pd.GetArray("radius"), pd.GetArray("diameter")
     if abs(d.GetValue(0) - 2 * r.GetValue(0)) > 1e-12:
         return "%s: diameter is not twice the radius" % name
-    print("%s: ok, %d points at t=%g, %d steps" % (name, n, last, len(times)))
+    print("%s: ok, %d points at t=%g, %d steps, names %s" % (name, n, last, len(times),
+                                                           sorted(names.values())))
     return None
 
 

@@ -50,8 +50,9 @@ const OrderedFile* of(const H5FD_t* f) {
 constexpr haddr_t kRunGap = 16 * 1024;
 
 herr_t fail(const char* what, int err) {
-  H5Epush2(H5E_DEFAULT, __FILE__, what, __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR, "%s: %s",
-           what, std::strerror(err));
+  // The file name, not __FILE__: an installed binary names no build path.
+  H5Epush2(H5E_DEFAULT, "OrderedDriver.cpp", what, __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR,
+           "%s: %s", what, std::strerror(err));
   return -1;
 }
 

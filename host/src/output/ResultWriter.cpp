@@ -16,7 +16,9 @@
 //             [T] offset, count: the frame's rows of the [M...] datasets
 //             rows [M, 2] i64 (rows of /frames/*), body_ids [M, 2] u64,
 //             group u32, point, normal, force [M, 3] f64 (force on the
-//             first body), overlap [M]; sidecar <basename>-contacts.xmf
+//             first body), overlap [M]; ends [M, 4, 3] f64 (the half
+//             lines: centre i, point, point seen from j, centre j);
+//             line_nodes [K, 2] i64 (2k, 2k + 1); sidecar <basename>-contacts.xmf
 //   /checkpoint (with system.output.checkpoint): see CheckpointWriter.hpp
 //   /measurements/<name>   (one group per scenario measurement; attribute
 //             type; its summary values as double attributes, set on close)
@@ -191,9 +193,11 @@ void ResultWriter::writeStatic(const Simulation& sim) {
 
   h5::Group st = file_.createGroup("static");
   st.writeDataset("id", ids_);
-  st.writeDataset("model", model);
-  st.writeDataset("group", group);
-  st.writeDataset("shape", shape);
+  // The numbers index the name tables (h5py: names[group], ParaView: the
+  // sidecar's field data).
+  st.writeDataset("model", model).setAttribute("names", "/static/model_names");
+  st.writeDataset("group", group).setAttribute("names", "/static/group_names");
+  st.writeDataset("shape", shape).setAttribute("names", "/static/shape_names");
   st.writeDataset("radius", radius).setAttribute("unit", "m");
   st.writeDataset("diameter", diameter).setAttribute("unit", "m");
   st.writeDataset("mass", mass).setAttribute("unit", "kg");
@@ -202,6 +206,7 @@ void ResultWriter::writeStatic(const Simulation& sim) {
   std::vector<std::string> shapeNames;
   for (const ShapeKind& kind : sim.shapes) shapeNames.push_back(kind.name);
   st.writeStrings("shape_names", shapeNames);
+  names_ = {sim.groupNames, sim.modelNames, shapeNames};
 
   h5::Group shapes = st.createGroup("shapes");
   for (std::size_t s = 0; s < sim.shapes.size(); ++s) {
@@ -268,6 +273,16 @@ void ResultWriter::createContacts() {
   cNormal_ = g.createExtendible<double>("normal", {3}, {chunk, 3});
   cForce_ = g.createExtendible<double>("force", {3}, {chunk, 3});
   cOverlap_ = g.createExtendible<double>("overlap", {}, {chunk});
+  cEnds_ = g.createExtendible<double>("ends", {4, 3}, {chunk, 4, 3});
+  cEnds_.setAttribute("unit", "m");
+  cEnds_.setAttribute("description",
+                      "two half lines per contact, drawn by the -contacts.xmf sidecar: the first "
+                      "body's centre to the contact point, and the contact point seen from the "
+                      "second body (its periodic image) to that body's centre; a large body's "
+                      "(a wall's) half shrinks to the contact point, never to its reference point");
+  cLineNodes_ = g.createExtendible<std::int64_t>("line_nodes", {2}, {chunk, 2});
+  cLineNodes_.setAttribute("description",
+                           "rows (2k, 2k + 1): the connectivity of a frame's half lines in ends");
   cRows_.setAttribute("description", "rows of /frames/* (= of /static/id) of the two bodies");
   cPoint_.setAttribute("unit", "m");
   cNormal_.setAttribute("description", "unit normal from the second body towards the first");
@@ -296,8 +311,18 @@ void ResultWriter::writeContacts(const Simulation& sim, std::uint64_t frame) {
   cNormalBuf_.resize(3 * m);
   cForceBuf_.resize(3 * m);
   cOverlapBuf_.resize(m);
+  cEndBuf_.resize(12 * m);
+  const BodyStore& b = sim.bodies;
+  const BroadPhase& broad = sim.broadPhase();
   for (std::size_t k = 0; k < m; ++k) {
     const ContactSample& c = cs[k];
+    // Half lines: centre i -> point, point (from j) -> centre j. A periodic
+    // contact then shows on both sides of the box instead of across it.
+    const Vec3 pj = b.x[c.indexJ] + c.rj;
+    const Vec3 ends[4] = {broad.isLarge(b, c.indexI) ? c.point : b.x[c.indexI], c.point, pj,
+                          broad.isLarge(b, c.indexJ) ? pj : b.x[c.indexJ]};
+    for (int e = 0; e < 4; ++e)
+      for (int d = 0; d < 3; ++d) cEndBuf_[12 * k + std::size_t(3 * e + d)] = ends[e][d];
     cRowBuf_[2 * k] = std::int64_t(rowOf(c.i));
     cRowBuf_[2 * k + 1] = std::int64_t(rowOf(c.j));
     cIdBuf_[2 * k] = c.i;
@@ -315,9 +340,18 @@ void ResultWriter::writeContacts(const Simulation& sim, std::uint64_t frame) {
   cCount_.resize(frame + 1);
   cOffset_.writeRows(frame, 1, &first);
   cCount_.writeRows(frame, 1, &count);
-  for (h5::Dataset* d : {&cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})
+  for (h5::Dataset* d :
+       {&cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_, &cEnds_})
     d->resize(first + m);
+  if (m > lineNodeRows_) {
+    std::vector<std::int64_t> nodes(2 * (m - lineNodeRows_));
+    for (std::size_t k = 0; k < nodes.size(); ++k) nodes[k] = std::int64_t(2 * lineNodeRows_ + k);
+    cLineNodes_.resize(m);
+    cLineNodes_.writeRows(lineNodeRows_, m - lineNodeRows_, nodes.data());
+    lineNodeRows_ = m;
+  }
   if (m > 0) {
+    cEnds_.writeRows(first, m, cEndBuf_.data());
     cRows_.writeRows(first, m, cRowBuf_.data());
     cIds_.writeRows(first, m, cIdBuf_.data());
     cGroup_.writeRows(first, m, cGroupBuf_.data());
@@ -484,7 +518,8 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
     if (contacts_) {
       cOffset_.resize(frames);
       cCount_.resize(frames);
-      for (h5::Dataset* d : {&cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})
+      for (h5::Dataset* d :
+           {&cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_, &cEnds_})
         d->resize(contactRows_);
     }
     file_.flush();
@@ -499,9 +534,10 @@ void ResultWriter::flush() {
   // Only after the HDF5 flush: the sidecar never names a frame the file on
   // disk does not hold.
   if (xmfFrames_ != frames_.size()) {
-    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_));
+    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_, names_));
     if (contacts_)
-      writeFileAtomically(contactsXmfPath_, xdmfContactsText(h5Name_, n_, contactRows_, frames_));
+      writeFileAtomically(contactsXmfPath_,
+                          xdmfContactsText(h5Name_, lineNodeRows_, contactRows_, frames_));
     xmfFrames_ = frames_.size();
   }
 }
@@ -511,8 +547,8 @@ void ResultWriter::releaseDatasets() {
   series_.clear();
   if (checkpoint_) checkpoint_->release();
   measurements_.clear();
-  for (h5::Dataset* d :
-       {&cOffset_, &cCount_, &cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})
+  for (h5::Dataset* d : {&cOffset_, &cCount_, &cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_,
+                         &cForce_, &cOverlap_, &cEnds_, &cLineNodes_})
     *d = {};
   for (h5::Dataset* d : {&position_, &velocity_, &angularVelocity_, &orientation_}) *d = {};
 }

@@ -70,6 +70,7 @@ private:
   std::vector<h5::Dataset> series_; // in the order of Series fields
   h5::Dataset position_, velocity_, angularVelocity_, orientation_;
   std::vector<XdmfFrame> frames_;
+  XdmfNames names_;                             // the /static name tables, for the sidecar
   std::uint64_t xmfFrames_ = ~std::uint64_t(0); // frames in the sidecar on disk
 
   struct MeasurementOut {
@@ -89,6 +90,11 @@ private:
   std::string contactsXmfPath_;
   std::uint64_t contactRows_ = 0;
   h5::Dataset cOffset_, cCount_, cRows_, cIds_, cGroup_, cPoint_, cNormal_, cForce_, cOverlap_;
+  // Each contact's two half lines (see createContacts) and the connectivity
+  // of one frame's lines, as long as the largest frame.
+  h5::Dataset cEnds_, cLineNodes_;
+  std::uint64_t lineNodeRows_ = 0;
+  std::vector<double> cEndBuf_;
   std::vector<std::int64_t> cRowBuf_;
   std::vector<std::uint64_t> cIdBuf_;
   std::vector<std::uint32_t> cGroupBuf_;

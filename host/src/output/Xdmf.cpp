@@ -107,7 +107,18 @@ struct Writer {
 } // namespace
 
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
-                     const std::vector<XdmfFrame>& frames) {
+                     const std::vector<XdmfFrame>& frames, const XdmfNames& names) {
+  // Field data (Center="Grid"): one array per name, its value the index.
+  std::string table;
+  for (const auto& [kind, list] :
+       {std::pair<const char*, const std::vector<std::string>*>{"group", &names.groups},
+        {"model", &names.models},
+        {"shape", &names.shapes}})
+    for (std::size_t k = 0; k < list->size(); ++k)
+      table += "   <Attribute Name=\"" + escape(std::string(kind) + ": " + (*list)[k]) +
+               "\" AttributeType=\"Scalar\" Center=\"Grid\">\n    <DataItem Dimensions=\"1\" "
+               "NumberType=\"Int\" Precision=\"4\" Format=\"XML\">" +
+               std::to_string(k) + "</DataItem>\n   </Attribute>\n";
   Writer x;
   x.h5 = escape(h5Name);
   x.n = std::to_string(bodies);
@@ -135,38 +146,60 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
     x.staticAttribute("shape", "/static/shape", "UInt", 4);
     x.vectorAttribute("velocity", f, "/frames/velocity");
     x.vectorAttribute("angular_velocity", f, "/frames/angular_velocity");
+    // The quaternion (w, x, y, z) as a 4-component point array, for glyph
+    // orientation (e.g. a Python Calculator to a rotation, or TensorGlyph).
+    x.out += "   <Attribute Name=\"orientation\" AttributeType=\"Matrix\" Center=\"Node\">\n";
+    x.slab("    ", f, "/frames/orientation", 4);
+    x.out += "   </Attribute>\n";
+    x.out += table;
     x.out += "  </Grid>\n";
   }
   x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";
   return std::move(x.out);
 }
 
-std::string xdmfContactsText(const std::string& h5Name, std::uint64_t bodies,
+std::string xdmfContactsText(const std::string& h5Name, std::uint64_t lineNodes,
                              std::uint64_t contacts, const std::vector<XdmfFrame>& frames) {
   Writer x;
   x.h5 = escape(h5Name);
-  x.n = std::to_string(bodies);
   x.t = std::to_string(frames.size());
-  const std::string m = std::to_string(contacts);
+  const std::string m = std::to_string(contacts), k = std::to_string(lineNodes);
   x.out += "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
   x.out += "<Xdmf Version=\"2.0\">\n <Domain>\n";
   x.out += "  <Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::uint64_t f = 0; f < frames.size(); ++f) {
     const XdmfFrame& fr = frames[f];
     if (fr.contactCount == 0) continue;
-    x.out += "  <Grid Name=\"step_" + std::to_string(fr.step) + "\" GridType=\"Uniform\">\n";
+    const std::string c = std::to_string(fr.contactCount), c2 = std::to_string(2 * fr.contactCount);
+    // Two grids of one line per contact, with the same cell data: the half
+    // from the first body's centre to the contact point, and the half from
+    // the point (seen from the second body) to its centre (/contacts/ends).
+    x.out += "  <Grid Name=\"step_" + std::to_string(fr.step) +
+             "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";
     x.out += "   <Time Value=\"" + number(fr.time) + "\"/>\n";
-    x.out += "   <Topology TopologyType=\"Polyline\" NumberOfElements=\"" +
-             std::to_string(fr.contactCount) + "\" NodesPerElement=\"2\">\n";
-    x.rows("    ", fr.contactOffset, fr.contactCount, "/contacts/rows", 2, "Int", 8, m);
-    x.out += "   </Topology>\n";
-    x.out += "   <Geometry GeometryType=\"XYZ\">\n";
-    x.slab("    ", f, "/frames/position", 3);
-    x.out += "   </Geometry>\n";
-    x.cellAttribute("force", "Vector", fr, "/contacts/force", 3, "Float", 8, m);
-    x.cellAttribute("normal", "Vector", fr, "/contacts/normal", 3, "Float", 8, m);
-    x.cellAttribute("overlap", "Scalar", fr, "/contacts/overlap", 1, "Float", 8, m);
-    x.cellAttribute("group", "Scalar", fr, "/contacts/group", 1, "UInt", 4, m);
+    for (int half = 0; half < 2; ++half) {
+      x.out +=
+          "  <Grid Name=\"" + std::string(half ? "second" : "first") + "\" GridType=\"Uniform\">\n";
+      x.out += "   <Topology TopologyType=\"Polyline\" NumberOfElements=\"" + c +
+               "\" NodesPerElement=\"2\">\n";
+      x.rows("    ", 0, fr.contactCount, "/contacts/line_nodes", 2, "Int", 8, k);
+      x.out += "   </Topology>\n";
+      x.out += "   <Geometry GeometryType=\"XYZ\">\n";
+      x.out +=
+          "    <DataItem ItemType=\"HyperSlab\" Dimensions=\"" + c2 + " 3\" Type=\"HyperSlab\">\n";
+      x.out += "     <DataItem Dimensions=\"3 3\" Format=\"XML\">" +
+               std::to_string(fr.contactOffset) + " " + (half ? "2" : "0") + " 0 1 1 1 " + c +
+               " 2 3</DataItem>\n";
+      x.out += "     <DataItem Dimensions=\"" + m +
+               " 4 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + x.h5 +
+               ":/contacts/ends</DataItem>\n";
+      x.out += "    </DataItem>\n   </Geometry>\n";
+      x.cellAttribute("force", "Vector", fr, "/contacts/force", 3, "Float", 8, m);
+      x.cellAttribute("normal", "Vector", fr, "/contacts/normal", 3, "Float", 8, m);
+      x.cellAttribute("overlap", "Scalar", fr, "/contacts/overlap", 1, "Float", 8, m);
+      x.cellAttribute("group", "Scalar", fr, "/contacts/group", 1, "UInt", 4, m);
+      x.out += "  </Grid>\n";
+    }
     x.out += "  </Grid>\n";
   }
   x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";

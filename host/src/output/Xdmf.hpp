@@ -16,16 +16,28 @@ struct XdmfFrame {
   std::uint64_t contactOffset = 0, contactCount = 0; // rows of /contacts/* (if written)
 };
 
+// The name tables of /static (group_names, model_names, shape_names): the
+// sidecar shows each entry as a field-data array "group: grains" = 0, so that
+// ParaView's Information panel and pvpython can map the point arrays group,
+// model and shape to names.
+struct XdmfNames {
+  std::vector<std::string> groups, models, shapes;
+};
+
 // The whole sidecar for `frames` of `bodies` bodies stored in the HDF5 file
 // `h5Name` (a path relative to the sidecar, normally the basename).
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
-                     const std::vector<XdmfFrame>& frames);
+                     const std::vector<XdmfFrame>& frames, const XdmfNames& names = {});
 
-// The contact network sidecar: per frame, one line (Polyline cell) per contact
-// between the two bodies' positions, with the force, normal, overlap and
-// group as cell data; `contacts` is the total rows of /contacts/*. Frames
-// without contacts are left out (a grid of zero cells is not valid XDMF).
-std::string xdmfContactsText(const std::string& h5Name, std::uint64_t bodies,
+// The contact network sidecar: per frame, a spatial collection of two grids
+// with one line (Polyline cell) per contact each: the first body's centre to
+// the contact point, and the point seen from the second body to its centre
+// (/contacts/ends; a periodic contact so shows as two halves, a wall's half
+// ends at the contact point), with the force, normal, overlap and group as
+// cell data. `lineNodes` rows of /contacts/line_nodes exist, `contacts` rows
+// of /contacts/*. Frames without contacts are left out (a grid of zero cells
+// is not valid XDMF).
+std::string xdmfContactsText(const std::string& h5Name, std::uint64_t lineNodes,
                              std::uint64_t contacts, const std::vector<XdmfFrame>& frames);
 
 // Writes `text` to `path` through a temporary beside it and a rename, so a

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Every shipped scenario, as ParaView shows it: each scenarios/*.yaml is run
+for a few steps (end_time cut to 3 dt, contacts written), and pvpython opens
+the result's sidecars: the points with the orientation quaternion and the
+group / model / shape name tables (pvpython_check.py), and the contact lines,
+none of which may end at the reference point of a wall (a fixed plane, plate,
+cylinder or sieve; pvpython_contacts_check.py).
+
+Usage: paraview_scenarios.py SOURCE_DIR VEDO_SIM. Exits 77 (skip) without
+pvpython.
+"""
+
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+src, sim = sys.argv[1], sys.argv[2]
+pvpython = shutil.which("pvpython")
+if not pvpython:
+    print("skip: needs pvpython (Debian: paraview)")
+    sys.exit(77)
+WALLS = {"plane", "plate", "cylinder", "rounded-plate", "plate-with-hole", "sieve"}
+failures = []
+
+
+def short(text):
+    """The scenario cut to three steps, with the contact network written."""
+    dt = re.search(r"\bdt:\s*([0-9.eE+-]+)", text)
+    if not dt:
+        raise ValueError("no dt")
+    text = re.sub(r"\bend_time:\s*[0-9.eE+-]+", "end_time: %g" % (3 * float(dt.group(1))), text,
+                  count=1)
+    text = re.sub(r"\bevery:\s*[0-9.eE+-]+", "every: %g" % float(dt.group(1)), text, count=1)
+    return re.sub(r"\boutput:\s*\{", "output: {contacts: true, ", text, count=1)
+
+
+with tempfile.TemporaryDirectory() as work:
+    for path in sorted(glob.glob(os.path.join(src, "scenarios", "*.yaml"))):
+        name = os.path.splitext(os.path.basename(path))[0]
+        run = os.path.join(work, name)
+        os.mkdir(run)
+        # (No shipped scenario reads a data file, so the copy may live elsewhere.)
+        scen = os.path.join(run, name + ".yaml")
+        with open(scen, "w") as f:
+            f.write(short(open(path).read()))
+        r = subprocess.run([sim, "run", "--quiet", "--progress", "never", "--output",
+                            os.path.join(run, "r.h5"), scen], capture_output=True, text=True)
+        if r.returncode != 0:
+            failures.append("%s: vedo-sim exited %d: %s" % (name, r.returncode, r.stderr.strip()))
+            continue
+        with h5py.File(os.path.join(run, "r.h5"), "r") as h:
+            n = h["static/id"].shape[0]
+            t = h["frames/position"].shape[0]
+            shapes = [s.decode() if isinstance(s, bytes) else s for s in h["static/shape_names"][()]]
+            kind = np.array(shapes)[h["static/shape"][()]]
+            walls = h["frames/position"][-1][np.isin(kind, list(WALLS))]
+            contacts = int(h["contacts/count"][-1]) if "contacts" in h else 0
+        out = []
+        check = [pvpython, os.path.join(src, "tests/host/pvpython_check.py"),
+                 os.path.join(run, "r.xmf"), str(n), str(t)]
+        r = subprocess.run(check, capture_output=True, text=True)
+        out.append(r.stdout.strip().splitlines()[:1])
+        if r.returncode != 0:
+            failures.append("%s: bodies: %s" % (name, r.stdout.strip() + r.stderr.strip()))
+        if contacts:
+            check = [pvpython, os.path.join(src, "tests/host/pvpython_contacts_check.py"),
+                     os.path.join(run, "r-contacts.xmf"), str(contacts)]
+            check += ["%.17g,%.17g,%.17g" % tuple(w) for w in walls]
+            r = subprocess.run(check, capture_output=True, text=True)
+            if r.returncode != 0:
+                failures.append("%s: contacts: %s" % (name, r.stdout.strip() + r.stderr.strip()))
+        print("%-22s %6d bodies, %2d walls, %5d contacts: %s" % (
+            name, n, len(walls), contacts, "FAIL" if failures and failures[-1].startswith(name)
+            else "ok"))
+
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
