@@ -83,5 +83,5 @@ if(VEDO_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Plotting from result files (Python 3 with h5py and matplotlib).
-install(PROGRAMS tools/vedo-plot DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Tools (Python 3 with h5py and matplotlib), scenarios, docs, and the .deb.
+include(cmake/Package.cmake)

@@ -42,6 +42,11 @@ set_tests_properties(vedo-plot PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME bench-smoke COMMAND ${PROJECT_SOURCE_DIR}/bench/smoke.sh $<TARGET_FILE:vedo-sim>)
 set_tests_properties(bench-smoke PROPERTIES TIMEOUT 600)
 
+# The .deb: built, extracted into a scratch prefix, the quick start run from
+# there with the build and source trees out of reach.
+add_test(NAME package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(package PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+
 # Every shipped scenario, a few steps of it, opened with ParaView's pvpython
 # (skipped without ParaView).
 add_test(NAME paraview-scenarios COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/paraview_scenarios.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:vedo-sim>)

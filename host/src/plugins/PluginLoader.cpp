@@ -80,9 +80,9 @@ std::vector<std::string> PluginLoader::searchDirs() const {
     d.push_back((exe.parent_path().parent_path() / "lib/vedo/plugins").string());
   } catch (const std::exception&) {
   }
-  d.push_back(VEDO_BUILD_PLUGIN_DIR);
-  // In the build tree all three defaults are one folder; listing it once keeps
-  // "not found" messages from suggesting every plugin three times.
+  // Nothing names the build tree: an installed or moved copy looks only
+  // relative to itself (/proc/self/exe). In the build tree both defaults are
+  // one folder; listing it once keeps "not found" messages short.
   std::vector<std::string> unique;
   for (const auto& dir : d) {
     const std::string n = fs::path(dir).lexically_normal().string();
