@@ -60,8 +60,9 @@ thread_local int lastError = 0; // errno of the last fail()
 
 herr_t fail(const char* what, int err) {
   lastError = err;
-  H5Epush2(H5E_DEFAULT, __FILE__, what, __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR, "%s: %s",
-           what, std::strerror(err));
+  // The file name, not __FILE__: an installed binary names no build path.
+  H5Epush2(H5E_DEFAULT, "OrderedDriver.cpp", what, __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR,
+           "%s: %s", what, std::strerror(err));
   return -1;
 }
 
