@@ -18,6 +18,7 @@ add_library(vedo-sdk SHARED
   src/Relaxation.cpp
   src/ExplicitMediator.cpp
   src/Checkpoint.cpp
+  src/Coupling.cpp
   src/measurements/Lookup.cpp
   src/measurements/Builtins.cpp
   src/measurements/PlanePassage.cpp

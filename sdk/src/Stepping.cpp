@@ -453,8 +453,20 @@ VEDO_PAGE_ALIGNED void Simulation::contactPhase(int tid, std::uint64_t step, Sca
   const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
   Vec3* F = bodies.f.data();
   Vec3* T = bodies.t.data();
-  std::fill(F + lo, F + hi, Vec3::Zero());
-  std::fill(T + lo, T + hi, Vec3::Zero());
+  if (extForce_.empty()) {
+    std::fill(F + lo, F + hi, Vec3::Zero());
+    std::fill(T + lo, T + hi, Vec3::Zero());
+  } else {
+    // Impacts start from the coupling's loads (by id; a body added after
+    // the last load was set has none).
+    const BodyId* id = bodies.id.data();
+    const std::size_t nLoads = extForce_.size();
+    for (Index k = lo; k < hi; ++k) {
+      const bool has = id[k] < nLoads;
+      F[k] = has ? extForce_[id[k]] : Vec3::Zero();
+      T[k] = has ? extTorque_[id[k]] : Vec3::Zero();
+    }
+  }
   const Scalar* radius = bodies.radius.data();
   // Overlaps below half the stop limit need no closer look; below that
   // limit for the smallest body in the system, not even the radii.

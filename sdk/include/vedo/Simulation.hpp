@@ -199,6 +199,17 @@ public:
   const RelaxReport& relaxation() const { return relax_; }
   const BroadPhase& broadPhase() const { return broad_; }
 
+  // Coupling (Coupling.cpp): a force and a torque per body, by id, that a
+  // caller (a fluid solver, a Python script) sets between steps. They are
+  // added to the body's impacts at every step until changed, and take effect
+  // at once: the next half kick already feels them. Their work is not in
+  // energies(). Throws Error for an id no body has.
+  void setExternalLoad(BodyId id, const Vec3& force, const Vec3& torque);
+  Vec3 externalForce(BodyId id) const;
+  Vec3 externalTorque(BodyId id) const;
+  void clearExternalLoads();
+  bool hasExternalLoads() const { return !extForce_.empty(); }
+
 private:
   enum class Half { First, Second, SecondThenFirst };
   void moveBodies(Half half);
@@ -247,6 +258,8 @@ private:
   Scalar minRadius_ = 0;
   Index worstI_ = kNoIndex, worstJ_ = kNoIndex;
   std::vector<Index> idToIndex_;
+  // External loads by body id (empty: none); what a step's impacts start from.
+  std::vector<Vec3> extForce_, extTorque_;
   StepTimers timers_;
   bool captureContacts_ = false;
   std::vector<ContactSample> captured_;
