@@ -11,6 +11,7 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <csignal>
 
 namespace py = pybind11;
@@ -110,8 +111,13 @@ void setLoads(Session& s, const py::object& forces, const py::object& torques) {
   py::array_t<double, py::array::c_style | py::array::forcecast> F, T;
   if (!forces.is_none()) F = vedo::python::perBodyVectors(forces, n, "external forces");
   if (!torques.is_none()) T = vedo::python::perBodyVectors(torques, n, "external torques");
-  const double* f = F ? F.data() : nullptr;
-  const double* t = T ? T.data() : nullptr;
+  const double* f = forces.is_none() ? nullptr : F.data();
+  const double* t = torques.is_none() ? nullptr : T.data();
+  // All or nothing: a bad value anywhere leaves every load as it was.
+  for (std::size_t k = 0; k < 3 * n; ++k)
+    if ((f && !std::isfinite(f[k])) || (t && !std::isfinite(t[k])))
+      throw vedo::Error("external loads: row " + std::to_string(k / 3) + " (body id " +
+                        std::to_string(sim.bodies.id[rows[k / 3]]) + ") is not finite");
   for (std::size_t r = 0; r < n; ++r) {
     const vedo::BodyId id = sim.bodies.id[rows[r]];
     const vedo::Vec3 fr =
