@@ -11,6 +11,18 @@ static_assert(sizeof(Quat) == 4 * sizeof(double), "Quat must be four packed doub
 
 std::vector<Index> rowsById(const Simulation& sim) {
   const BodyStore& b = sim.bodies;
+  // Ids are usually dense (1..N): then a walk over the kernel's id map gives
+  // the order in O(N) instead of a sort (it matters for a callback every step).
+  BodyId maxId = 0;
+  for (BodyId id : b.id) maxId = std::max(maxId, id);
+  if (maxId < 4 * BodyId(b.size()) + 64) {
+    std::vector<Index> rows;
+    rows.reserve(b.size());
+    for (BodyId id = 0; id <= maxId; ++id)
+      if (const Index k = sim.indexOf(id); k != kNoIndex && k < b.size() && b.id[k] == id)
+        rows.push_back(k);
+    if (rows.size() == b.size()) return rows;
+  }
   std::vector<Index> rows(b.size());
   std::iota(rows.begin(), rows.end(), Index(0));
   std::sort(rows.begin(), rows.end(), [&](Index p, Index q) { return b.id[p] < b.id[q]; });

@@ -7,7 +7,7 @@ import pytest
 import vedo
 
 
-def free_bodies(positions, velocities, end_time=0.01, dt=1.0e-4):
+def free_bodies(positions, velocities, end_time=0.01, dt=1.0e-4, first_id=10):
     """Spheres far apart, no fields, no interactions: only the external loads act."""
     return {
         "vedo": 1,
@@ -15,7 +15,7 @@ def free_bodies(positions, velocities, end_time=0.01, dt=1.0e-4):
         "system": {"dt": dt, "end_time": end_time},
         "models": {"ball": {"shape": "sphere", "radius": 0.01, "density": 1000,
                             "behavior": "mobile"}},
-        "objects": [{"model": "ball", "position": list(x), "velocity": list(v), "id": 10 + k}
+        "objects": [{"model": "ball", "position": list(x), "velocity": list(v), "id": first_id + k}
                     for k, (x, v) in enumerate(zip(positions, velocities))],
     }
 
@@ -26,8 +26,10 @@ F = np.array([[0.0, 0.0, 1.0e-3], [2.0e-3, -1.0e-3, 0.0], [0.0, 0.0, 0.0]])
 TQ = np.array([[0.0, 0.0, 1.0e-6], [0.0, 0.0, 0.0], [3.0e-7, 0.0, 0.0]])
 
 
-def test_constant_load_gives_the_closed_form_trajectory():
-    sim = vedo.from_dict(free_bodies(X0, V0))
+@pytest.mark.parametrize("first_id", [10, 10 ** 9])  # dense ids, and ids the copies sort
+def test_constant_load_gives_the_closed_form_trajectory(first_id):
+    sim = vedo.from_dict(free_bodies(X0, V0, first_id=first_id))
+    assert list(sim.ids) == [first_id, first_id + 1, first_id + 2]
     m = sim.masses
     assert np.allclose(m, 1000 * 4 / 3 * np.pi * 0.01 ** 3, rtol=1e-14)
     inertia = 0.4 * m * 0.01 ** 2  # solid sphere
