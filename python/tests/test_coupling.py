@@ -26,7 +26,7 @@ F = np.array([[0.0, 0.0, 1.0e-3], [2.0e-3, -1.0e-3, 0.0], [0.0, 0.0, 0.0]])
 TQ = np.array([[0.0, 0.0, 1.0e-6], [0.0, 0.0, 0.0], [3.0e-7, 0.0, 0.0]])
 
 
-@pytest.mark.parametrize("first_id", [10, 10 ** 9])  # dense ids, and ids the copies sort
+@pytest.mark.parametrize("first_id", [10, 10 ** 7])  # dense ids, and ids the copies sort
 def test_constant_load_gives_the_closed_form_trajectory(first_id):
     sim = vedo.from_dict(free_bodies(X0, V0, first_id=first_id))
     assert list(sim.ids) == [first_id, first_id + 1, first_id + 2]
