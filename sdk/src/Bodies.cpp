@@ -36,6 +36,10 @@ void BodyStore::resize(std::size_t n) {
   motion.resize(n, 0);
   shapeRow.resize(n, 0);
   x0.resize(n, Vec3::Zero());
+  if (!fExt.empty()) {
+    fExt.resize(n, Vec3::Zero());
+    tExt.resize(n, Vec3::Zero());
+  }
 }
 
 void BodyStore::permute(const std::vector<Index>& perm) {
@@ -53,6 +57,12 @@ void BodyStore::permute(const std::vector<Index>& perm) {
   permuteArray(inertia, v3, perm);
   permuteArray(invInertia, v3, perm);
   permuteArray(x0, v3, perm);
+  if (!fExt.empty()) {
+    fExt.resize(x.size(), Vec3::Zero()); // bodies added since the loads were set have none
+    tExt.resize(x.size(), Vec3::Zero());
+    permuteArray(fExt, v3, perm);
+    permuteArray(tExt, v3, perm);
+  }
   permuteArray(q, qs, perm);
   permuteArray(mass, sc, perm);
   permuteArray(invMass, sc, perm);

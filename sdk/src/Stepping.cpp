@@ -453,18 +453,15 @@ VEDO_PAGE_ALIGNED void Simulation::contactPhase(int tid, std::uint64_t step, Sca
   const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
   Vec3* F = bodies.f.data();
   Vec3* T = bodies.t.data();
-  if (extForce_.empty()) {
+  if (bodies.fExt.empty()) {
     std::fill(F + lo, F + hi, Vec3::Zero());
     std::fill(T + lo, T + hi, Vec3::Zero());
   } else {
-    // Impacts start from the coupling's loads (by id; a body added after
-    // the last load was set has none).
-    const BodyId* id = bodies.id.data();
-    const std::size_t nLoads = extForce_.size();
+    // Impacts start from the coupling's loads.
+    const Index nLoads = Index(bodies.fExt.size());
     for (Index k = lo; k < hi; ++k) {
-      const bool has = id[k] < nLoads;
-      F[k] = has ? extForce_[id[k]] : Vec3::Zero();
-      T[k] = has ? extTorque_[id[k]] : Vec3::Zero();
+      F[k] = k < nLoads ? bodies.fExt[k] : Vec3::Zero();
+      T[k] = k < nLoads ? bodies.tExt[k] : Vec3::Zero();
     }
   }
   const Scalar* radius = bodies.radius.data();

@@ -34,6 +34,10 @@ struct BodyStore {
   std::vector<Index> shapeRow;       // row in the shape kind's parameter table
   // Position and time reference for prescribed motion laws.
   std::vector<Vec3> x0;
+  // External loads set by a coupling (Simulation::setExternalLoad): what a
+  // step's impacts start from. Empty when none was ever set; a body beyond
+  // their end (added since) has none.
+  std::vector<Vec3> fExt, tExt;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);

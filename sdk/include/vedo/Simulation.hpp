@@ -208,7 +208,7 @@ public:
   Vec3 externalForce(BodyId id) const;
   Vec3 externalTorque(BodyId id) const;
   void clearExternalLoads();
-  bool hasExternalLoads() const { return !extForce_.empty(); }
+  bool hasExternalLoads() const { return !bodies.fExt.empty(); }
 
 private:
   enum class Half { First, Second, SecondThenFirst };
@@ -258,8 +258,6 @@ private:
   Scalar minRadius_ = 0;
   Index worstI_ = kNoIndex, worstJ_ = kNoIndex;
   std::vector<Index> idToIndex_;
-  // External loads by body id (empty: none); what a step's impacts start from.
-  std::vector<Vec3> extForce_, extTorque_;
   StepTimers timers_;
   bool captureContacts_ = false;
   std::vector<ContactSample> captured_;
