@@ -453,8 +453,17 @@ VEDO_PAGE_ALIGNED void Simulation::contactPhase(int tid, std::uint64_t step, Sca
   const Index lo = P.bodyLo[std::size_t(tid)], hi = P.bodyLo[std::size_t(tid) + 1];
   Vec3* F = bodies.f.data();
   Vec3* T = bodies.t.data();
-  std::fill(F + lo, F + hi, Vec3::Zero());
-  std::fill(T + lo, T + hi, Vec3::Zero());
+  if (bodies.fExt.empty()) {
+    std::fill(F + lo, F + hi, Vec3::Zero());
+    std::fill(T + lo, T + hi, Vec3::Zero());
+  } else {
+    // Impacts start from the coupling's loads.
+    const Index nLoads = Index(bodies.fExt.size());
+    for (Index k = lo; k < hi; ++k) {
+      F[k] = k < nLoads ? bodies.fExt[k] : Vec3::Zero();
+      T[k] = k < nLoads ? bodies.tExt[k] : Vec3::Zero();
+    }
+  }
   const Scalar* radius = bodies.radius.data();
   // Overlaps below half the stop limit need no closer look; below that
   // limit for the smallest body in the system, not even the radii.

@@ -211,6 +211,17 @@ public:
   const RelaxReport& relaxation() const { return relax_; }
   const BroadPhase& broadPhase() const { return broad_; }
 
+  // Coupling (Coupling.cpp): a force and a torque per body, by id, that a
+  // caller (a fluid solver, a Python script) sets between steps. They are
+  // added to the body's impacts at every step until changed, and take effect
+  // at once: the next half kick already feels them. Their work is not in
+  // energies(). Throws Error for an id no body has.
+  void setExternalLoad(BodyId id, const Vec3& force, const Vec3& torque);
+  Vec3 externalForce(BodyId id) const;
+  Vec3 externalTorque(BodyId id) const;
+  void clearExternalLoads();
+  bool hasExternalLoads() const { return !bodies.fExt.empty(); }
+
 private:
   enum class Half { First, Second, SecondThenFirst };
   void moveBodies(Half half);
