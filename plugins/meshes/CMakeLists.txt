@@ -1,0 +1,17 @@
+# Meshes: the "mesh" shape (triangle surfaces read from STL or Wavefront OBJ
+# files: hoppers, chutes, drums from CAD) and its sphere detector.
+vedo_add_plugin(meshes ENTRY src/Plugin.cpp
+  SOURCES
+    src/MeshReader.cpp
+    src/TriangleMesh.cpp
+    src/TriangleGrid.cpp
+    src/MeshLibrary.cpp
+    src/Mesh.cpp
+    src/MeshContacts.cpp
+    src/SphereMeshDetector.cpp
+    src/Registration.cpp)
+vedo_plugin_tests(meshes)
+# The scenario tests run with spheres, walls and the contact laws.
+if(TARGET test-plugin-meshes)
+  add_dependencies(test-plugin-meshes spheres walls contact-laws)
+endif()
