@@ -77,7 +77,8 @@ void followsPlane(const Surface& s, const std::string& name, const Quat& tilt) {
              w = tilt.conjugate() * c.bodies.w[c.indexOf(1)];
   // (The tangential spring leaves a small elastic slip.)
   if (tilt.w() == 1) CHECK((v + w.cross(Vec3(0, 0, -b.radius))).norm() < 1e-2 * v.norm());
-  WARN(name << ": worst position difference " << worstRel << " h at step " << worst);
+  CHECK(worstRel <= 1e-12);
+  (void)worst;
 }
 
 } // namespace
