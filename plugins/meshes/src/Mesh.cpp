@@ -38,8 +38,7 @@ std::vector<Scalar> Mesh::shapeRow(const Params& p) const {
     const std::size_t idx = MeshLibrary::instance().add(hash, bytes.size(), scale, [&] {
       TriangleMesh m = buildMesh(parseMesh(bytes, cap), scale, path);
       if (m.inconsistentEdges > 0)
-        std::cerr << at.str() << ": warning: mesh file '" << path << "': "
-                  << m.inconsistentEdges
+        std::cerr << at.str() << ": warning: mesh file '" << path << "': " << m.inconsistentEdges
                   << " shared edges join triangles of opposite orientation (inconsistent "
                      "normals); contact is two-sided and unaffected, but the faces' normals "
                      "in the output do not all point the same way\n";
@@ -82,6 +81,8 @@ void Mesh::bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, V
   hi = b.x[body] + rot * centre + e;
 }
 
-Scalar Mesh::displaySize(const Scalar* row) const { return mesh(row).radius; }
+Scalar Mesh::displaySize(const Scalar* row) const {
+  return mesh(row).radius;
+}
 
 } // namespace vedo::meshes

@@ -67,7 +67,8 @@ void meshContacts(const TriangleMesh& m, const Vec3& c, Scalar reach, std::size_
       h.normal = s < 0 ? Vec3(-n) : n;
       h.key = h.feature = m.patch[t];
       bool seen = false; // the patch already has its contact
-      for (const MeshHit& o : out) seen = seen || (o.kind == Feature::Face && o.feature == h.feature);
+      for (const MeshHit& o : out)
+        seen = seen || (o.kind == Feature::Face && o.feature == h.feature);
       if (seen) continue;
       ++faces;
     } else {

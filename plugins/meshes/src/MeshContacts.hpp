@@ -25,11 +25,11 @@
 namespace vedo::meshes {
 
 struct MeshHit {
-  Vec3 normal;    // unit, body frame, from the surface towards the centre
+  Vec3 normal;     // unit, body frame, from the surface towards the centre
   Scalar distance; // of the centre from the surface (>= 0)
-  Index key;      // the patch whose history the contact carries
-  Index triangle; // the triangle that found it
-  Index feature;  // triangle (face), edge or vertex index
+  Index key;       // the patch whose history the contact carries
+  Index triangle;  // the triangle that found it
+  Index feature;   // triangle (face), edge or vertex index
   Feature kind;
 };
 

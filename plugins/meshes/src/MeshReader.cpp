@@ -15,9 +15,13 @@ namespace {
 // outright: an ASCII STL facet with long numbers is ~ 260 bytes.
 constexpr std::size_t kTextBytesPerTriangle = 1024;
 
-[[noreturn]] void fail(const std::string& msg) { throw MeshFileError(msg); }
+[[noreturn]] void fail(const std::string& msg) {
+  throw MeshFileError(msg);
+}
 
-std::string lineText(int line) { return "line " + std::to_string(line); }
+std::string lineText(int line) {
+  return "line " + std::to_string(line);
+}
 
 // A whitespace-separated token stream over text that knows its line.
 class Tokens {
@@ -60,8 +64,8 @@ double number(std::string_view t, const std::string& what, int line) {
 
 void capTriangles(std::size_t n, std::size_t cap, int line) {
   if (n > cap)
-    fail((line > 0 ? lineText(line) + ": " : std::string()) + "more than " +
-         std::to_string(cap) + " triangles (max_triangles)");
+    fail((line > 0 ? lineText(line) + ": " : std::string()) + "more than " + std::to_string(cap) +
+         " triangles (max_triangles)");
 }
 
 bool isBinaryStl(const std::string& b) {

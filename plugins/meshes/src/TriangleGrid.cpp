@@ -69,8 +69,7 @@ void TriangleGrid::build(const std::vector<Vec3>& v,
       }
       for (long z = a[2]; z <= b[2]; ++z)
         for (long y = a[1]; y <= b[1]; ++y)
-          for (long x = a[0]; x <= b[0]; ++x)
-            f(std::size_t((z * n_[1] + y) * n_[0] + x), Index(k));
+          for (long x = a[0]; x <= b[0]; ++x) f(std::size_t((z * n_[1] + y) * n_[0] + x), Index(k));
     }
   };
   start_.assign(cells + 1, 0);

@@ -17,12 +17,12 @@ struct TriangleMesh {
   std::string name; // the file, for messages
   std::vector<Vec3> vertices;
   std::vector<std::array<Index, 3>> triangles;
-  std::vector<Vec3> normals;                  // unit, (b - a) x (c - a)
-  std::vector<std::array<Index, 3>> triEdges; // edge k joins corners k and k + 1
-  std::vector<std::array<Index, 2>> edges;    // vertex pairs, lower index first
-  std::vector<Index> edgeFaceStart, edgeFaces;  // faces of edge e: [start[e], start[e+1])
-  std::vector<Index> vertexStart, vertexNbrs;   // neighbours of vertex v, likewise
-  std::vector<Index> patch;                     // per triangle
+  std::vector<Vec3> normals;                   // unit, (b - a) x (c - a)
+  std::vector<std::array<Index, 3>> triEdges;  // edge k joins corners k and k + 1
+  std::vector<std::array<Index, 2>> edges;     // vertex pairs, lower index first
+  std::vector<Index> edgeFaceStart, edgeFaces; // faces of edge e: [start[e], start[e+1])
+  std::vector<Index> vertexStart, vertexNbrs;  // neighbours of vertex v, likewise
+  std::vector<Index> patch;                    // per triangle
   Index patches = 0;
   std::size_t inconsistentEdges = 0; // shared edges whose faces disagree on orientation
   std::size_t boundaryEdges = 0, nonManifoldEdges = 0;

@@ -104,9 +104,9 @@ TEST_CASE("meshes: size caps refuse hostile files before reading them") {
   CHECK_THAT(loadError(path, ", max_triangles: 8"),
              Contains("more than 8 triangles (max_triangles)"));
   // A text file larger than any file of 2 triangles can be.
-  CHECK_THAT(loadError(writeText(std::string(5000, ' ') + "v 0 0 0\n", "big.obj"),
-                       ", max_triangles: 2"),
-             Contains("more than"));
+  CHECK_THAT(
+      loadError(writeText(std::string(5000, ' ') + "v 0 0 0\n", "big.obj"), ", max_triangles: 2"),
+      Contains("more than"));
   // A binary header claiming 4e9 triangles on a short file is not binary.
   std::string lie(84 + 50, '\0');
   lie[80] = lie[81] = lie[82] = lie[83] = char(0xff);

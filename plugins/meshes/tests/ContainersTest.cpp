@@ -49,8 +49,8 @@ void sameRebound(const Vec3& start, const Vec3& v) {
   b.x = start;
   b.v = v;
   const Vec3 none = Vec3::Zero();
-  Assembly mesh = test::harness().assemble(scenario(
-      b, "shape: mesh, file: " + file, {"position: [0, 0, 0]"}, 0.3, 0.4, none, kn));
+  Assembly mesh = test::harness().assemble(
+      scenario(b, "shape: mesh, file: " + file, {"position: [0, 0, 0]"}, 0.3, 0.4, none, kn));
   // Six plates on the faces: local +z along +-x, +-y, +-z.
   const Quat alongX(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
   const Quat alongY(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()));
@@ -60,8 +60,8 @@ void sameRebound(const Vec3& start, const Vec3& v) {
     plates.push_back("position: " + vec(Vec3(0, side * a, 0)) + ", orientation: " + quat(alongY));
     plates.push_back("position: " + vec(Vec3(0, 0, side * a)));
   }
-  const std::string plate = "shape: plate, half_length_x: " + std::to_string(a) +
-                            ", half_length_y: " + std::to_string(a);
+  const std::string plate =
+      "shape: plate, half_length_x: " + std::to_string(a) + ", half_length_y: " + std::to_string(a);
   Assembly plane = test::harness().assemble(scenario(b, plate, plates, 0.3, 0.4, none, kn));
   const Vec3 vm = reboundVelocity(*mesh.simulation), vp = reboundVelocity(*plane.simulation);
   const Vec3 wm = mesh.simulation->bodies.w[mesh.simulation->indexOf(1)];
@@ -95,9 +95,8 @@ TEST_CASE("meshes: a sphere in a V-groove rests on both faces with the forces of
   const double m = b.mass(), each = m * g / (2 * std::cos(angle)), delta = each / kn;
   const double zRest = (b.radius - delta) / std::cos(angle);
   b.x = Vec3(0.002, 0.01, zRest + 0.003);
-  Assembly a = test::harness().assemble(scenario(b, "shape: mesh, file: " + file,
-                                                 {"position: [0, 0, 0]"}, 0.0, 0.7,
-                                                 Vec3(0, 0, -g), kn));
+  Assembly a = test::harness().assemble(scenario(
+      b, "shape: mesh, file: " + file, {"position: [0, 0, 0]"}, 0.0, 0.7, Vec3(0, 0, -g), kn));
   Simulation& s = *a.simulation;
   s.setContactCapture(true);
   while (s.time() < 0.3) s.step();
@@ -118,10 +117,11 @@ namespace {
 double restInTube(const std::string& wall, double friction = 0) {
   Ball b;
   b.x = Vec3(0.0, 0.0, -0.09 + 0.002);
-  Assembly a = test::harness().assemble(scenario(
-      b, wall, {"position: [0, 0, 0], orientation: " +
-                    quat(Quat(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX())))},
-      friction, 0.7, Vec3(0, 0, -g), kn));
+  Assembly a =
+      test::harness().assemble(scenario(b, wall,
+                                        {"position: [0, 0, 0], orientation: " +
+                                         quat(Quat(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX())))},
+                                        friction, 0.7, Vec3(0, 0, -g), kn));
   Simulation& s = *a.simulation;
   while (s.time() < 0.3) s.step();
   CHECK(std::abs(s.bodies.x[s.indexOf(1)].x()) <= 1e-9);

@@ -13,10 +13,8 @@ using namespace meshtest;
 
 namespace {
 meshes::TriangleMesh boxMesh(const Vec3& h) {
-  return meshes::buildMesh(meshes::parseMesh(meshes::readMeshBytes(writeObj(box(h), "fbox.obj"),
-                                                                   100),
-                                             100),
-                           1.0, "box");
+  return meshes::buildMesh(
+      meshes::parseMesh(meshes::readMeshBytes(writeObj(box(h), "fbox.obj"), 100), 100), 1.0, "box");
 }
 } // namespace
 
@@ -66,8 +64,7 @@ TEST_CASE("meshes: inside a box mesh one contact per face touched") {
     const Scalar reach = 0.07;
     meshes::meshContacts(m, p, reach, 8, near, hits);
     std::size_t touched = 0;
-    for (int a = 0; a < 3; ++a)
-      touched += (h[a] - p[a] < reach) + (h[a] + p[a] < reach);
+    for (int a = 0; a < 3; ++a) touched += (h[a] - p[a] < reach) + (h[a] + p[a] < reach);
     INFO("p " << p.transpose());
     REQUIRE(hits.size() == touched);
     for (const auto& hit : hits) {
@@ -75,7 +72,7 @@ TEST_CASE("meshes: inside a box mesh one contact per face touched") {
       // The face's distance along its axis.
       const int a = hit.normal.cwiseAbs().maxCoeff() == std::abs(hit.normal.x())   ? 0
                     : hit.normal.cwiseAbs().maxCoeff() == std::abs(hit.normal.y()) ? 1
-                                                                                  : 2;
+                                                                                   : 2;
       CHECK(hit.distance == Approx(h[a] - std::abs(p[a])).epsilon(1e-12));
     }
     two += touched == 2;

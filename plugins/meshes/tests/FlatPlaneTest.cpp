@@ -24,7 +24,8 @@ bool near(const Vec3& a, const Vec3& b, double scale) {
   return (a - b).norm() <= 1e-12 * std::max(b.norm(), scale);
 }
 
-void followsPlane(const Surface& s, const std::string& name, const Quat& tilt) {
+void followsPlane(const Surface& s, const std::string& name, const Quat& tilt,
+                  const std::string& behavior = "behavior: fixed") {
   loadMeshes();
   INFO(name << ": " << s.t.size() << " triangles");
   CHECK(area(s) == Approx(4 * h * h).epsilon(1e-12));
@@ -40,10 +41,10 @@ void followsPlane(const Surface& s, const std::string& name, const Quat& tilt) {
                            std::to_string(tilt.x()) + ", " + std::to_string(tilt.y()) + ", " +
                            std::to_string(tilt.z()) + "]";
   const Vec3 gravity(0, 0, -g);
-  Assembly plane =
-      test::harness().assemble(scenario(b, "shape: plane", {pose}, 0.3, 0.3, gravity, kn));
+  Assembly plane = test::harness().assemble(
+      scenario(b, "shape: plane", {pose}, 0.3, 0.3, gravity, kn, 2e-5, behavior));
   Assembly mesh = test::harness().assemble(
-      scenario(b, "shape: mesh, file: " + file, {pose}, 0.3, 0.3, gravity, kn));
+      scenario(b, "shape: mesh, file: " + file, {pose}, 0.3, 0.3, gravity, kn, 2e-5, behavior));
   Simulation &a = *plane.simulation, &c = *mesh.simulation;
   const double fScale = m * g, tScale = m * g * b.radius;
   std::size_t steps = 0, worst = 0;
@@ -70,13 +71,16 @@ void followsPlane(const Surface& s, const std::string& name, const Quat& tilt) {
   }
   // The path crossed the square: from x = -0.8 h to beyond 0.
   const Vec3 end = tilt.conjugate() * c.bodies.x[c.indexOf(1)];
-  CHECK(end.x() > 0);
-  CHECK(end.y() > 0);
+  if (behavior == "behavior: fixed") {
+    CHECK(end.x() > 0);
+    CHECK(end.y() > 0);
+  }
   // It rolls at the end (v = w x r): friction did act, through the history.
   const Vec3 v = tilt.conjugate() * c.bodies.v[c.indexOf(1)],
              w = tilt.conjugate() * c.bodies.w[c.indexOf(1)];
   // (The tangential spring leaves a small elastic slip.)
-  if (tilt.w() == 1) CHECK((v + w.cross(Vec3(0, 0, -b.radius))).norm() < 1e-2 * v.norm());
+  if (tilt.w() == 1 && behavior == "behavior: fixed")
+    CHECK((v + w.cross(Vec3(0, 0, -b.radius))).norm() < 1e-2 * v.norm());
   CHECK(worstRel <= 1e-12);
   (void)worst;
 }
@@ -100,4 +104,12 @@ TEST_CASE("meshes: on a tilted, turned square the mesh still follows the tilted 
   // the same quaternion by different arithmetic, so equal to round-off only.
   const Quat tilt = Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 0.5).normalized()));
   followsPlane(squareDelaunay(h, 500, 7), "square-delaunay-tilted", tilt);
+}
+
+TEST_CASE("meshes: a turning, gliding triangulated square follows the same prescribed plane") {
+  // Prescribed: turning about its normal (a turntable) and gliding along
+  // it; the triangles move under the sphere, the grid stays in the body
+  // frame, and the contact still equals the plane's.
+  followsPlane(squareDelaunay(h, 500, 9), "square-turntable", Quat::Identity(),
+               "behavior: {law: prescribed, angular_velocity: [0, 0, 3], velocity: [0.05, 0, 0]}");
 }

@@ -50,7 +50,8 @@ inline std::string writeAsciiStl(const Surface& s, const std::string& name) {
   for (const Tri& t : s.t) {
     const Vec3 n = (s.v[t[1]] - s.v[t[0]]).cross(s.v[t[2]] - s.v[t[0]]).normalized();
     o << "  facet normal " << n.x() << " " << n.y() << " " << n.z() << "\n    outer loop\n";
-    for (int k : t) o << "      vertex " << s.v[k].x() << " " << s.v[k].y() << " " << s.v[k].z() << "\n";
+    for (int k : t)
+      o << "      vertex " << s.v[k].x() << " " << s.v[k].y() << " " << s.v[k].z() << "\n";
     o << "    endloop\n  endfacet\n";
   }
   o << "endsolid test\n";

@@ -34,15 +34,14 @@ struct Ball {
 inline std::string scenario(const Ball& b, const std::string& wallModel,
                             const std::vector<std::string>& walls, double friction,
                             double dampingRatio, const vedo::Vec3& g, double kn = 1e4,
-                            double dt = 2e-5) {
+                            double dt = 2e-5, const std::string& behavior = "behavior: fixed") {
   std::ostringstream y;
   y.precision(17);
   y << "vedo: 1\nplugins: [spheres, walls, meshes, contact-laws]\n"
-    << "system: {dt: " << dt << ", end_time: 10, fields: [{type: gravity, g: " << vec(g)
-    << "}]}\n"
+    << "system: {dt: " << dt << ", end_time: 10, fields: [{type: gravity, g: " << vec(g) << "}]}\n"
     << "models:\n  ball: {shape: sphere, radius: " << b.radius << ", density: " << b.density
     << "}\n"
-    << "  wall: {" << wallModel << ", density: 0, behavior: fixed}\n"
+    << "  wall: {" << wallModel << ", density: 0, " << behavior << "}\n"
     << "objects:\n  - {model: ball, id: 1, position: " << vec(b.x) << ", velocity: " << vec(b.v)
     << ", angular_velocity: " << vec(b.w) << "}\n";
   int id = 2;
