@@ -5,6 +5,7 @@ vedo_add_plugin(capsules ENTRY src/Plugin.cpp
     src/Capsule.cpp
     src/SphereCapsuleDetector.cpp
     src/CapsuleCapsuleDetector.cpp
+    src/Drawing.cpp
     src/Registration.cpp)
 vedo_plugin_tests(capsules)
 # The resting tests run whole scenarios with spheres and the contact laws.

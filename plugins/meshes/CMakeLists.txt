@@ -15,3 +15,10 @@ vedo_plugin_tests(meshes)
 if(TARGET test-plugin-meshes)
   add_dependencies(test-plugin-meshes spheres walls contact-laws)
 endif()
+# ParaView shows the walls of a result (skipped without pvpython).
+if(VEDO_BUILD_TESTS)
+  add_test(NAME "meshes: ParaView shows every wall shape"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/paraview/walls_check.sh $<TARGET_FILE:vedo-sim>)
+  set_tests_properties("meshes: ParaView shows every wall shape" PROPERTIES SKIP_RETURN_CODE 77
+    TIMEOUT 600)
+endif()

@@ -20,5 +20,6 @@ vedo_add_plugin(polyhedra ENTRY src/Plugin.cpp
     src/PolyhedralContact.cpp
     src/Shaker.cpp
     src/SievePassing.cpp
+    src/Drawing.cpp
     src/Registration.cpp)
 vedo_plugin_tests(polyhedra)

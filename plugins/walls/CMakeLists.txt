@@ -12,6 +12,7 @@ vedo_add_plugin(walls ENTRY src/Plugin.cpp
     src/SphereCylinderDetector.cpp
     src/SphereRoundedPlateDetector.cpp
     src/SpherePlateWithHoleDetector.cpp
+    src/Drawing.cpp
     src/Registration.cpp)
 vedo_plugin_tests(walls)
 # The resting tests run whole scenarios with spheres and the contact laws.

@@ -18,6 +18,7 @@
 //             group u32, point, normal, force [M, 3] f64 (force on the
 //             first body), overlap [M]; sidecar <basename>-contacts.xmf
 //   /checkpoint (with system.output.checkpoint): see CheckpointWriter.hpp
+//   /walls    (when fixed or prescribed bodies draw a surface): see WallGeometry.hpp
 //   /measurements/<name>   (one group per scenario measurement; attribute
 //             type; its summary values as double attributes, set on close)
 //             [T] time and one dataset per column, attribute unit
@@ -125,6 +126,7 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
     writeMeta(sim, pluginsDescription);
     writeStatic(sim);
     createSeries(sim);
+    walls_.create(file_, sim, ids_);
     contacts_ = sim.capturesContacts();
     if (contacts_) createContacts();
     file_.flush();
@@ -457,6 +459,7 @@ void ResultWriter::write(const Simulation& sim) {
       buf4_[4 * r + 3] = q.z();
     }
     orientation_.writeRows(t, 1, buf4_.data());
+    walls_.write(sim, t);
     if (contacts_) writeContacts(sim, t);
     if (checkpoint_) checkpoint_->write(sim, t, rowIndex_);
   } catch (...) {
@@ -481,6 +484,7 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
     for (MeasurementOut& m : measurements_)
       for (h5::Dataset& d : m.columns) d.resize(frames);
     if (checkpoint_) checkpoint_->rollback(frames);
+    walls_.rollback(frames);
     if (contacts_) {
       cOffset_.resize(frames);
       cCount_.resize(frames);
@@ -499,7 +503,7 @@ void ResultWriter::flush() {
   // Only after the HDF5 flush: the sidecar never names a frame the file on
   // disk does not hold.
   if (xmfFrames_ != frames_.size()) {
-    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_));
+    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_, walls_.xdmf(h5Name_, frames_)));
     if (contacts_)
       writeFileAtomically(contactsXmfPath_, xdmfContactsText(h5Name_, n_, contactRows_, frames_));
     xmfFrames_ = frames_.size();
@@ -510,6 +514,7 @@ void ResultWriter::flush() {
 void ResultWriter::releaseDatasets() {
   series_.clear();
   if (checkpoint_) checkpoint_->release();
+  walls_.release();
   measurements_.clear();
   for (h5::Dataset* d :
        {&cOffset_, &cCount_, &cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_, &cForce_, &cOverlap_})

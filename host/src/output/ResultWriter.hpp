@@ -10,6 +10,7 @@
 
 #include "output/CheckpointWriter.hpp"
 #include "output/H5File.hpp"
+#include "output/WallGeometry.hpp"
 #include "output/Xdmf.hpp"
 #include "vedo/Measurement.hpp"
 #include "vedo/Types.hpp"
@@ -96,6 +97,7 @@ private:
   std::size_t rowOf(vedo::BodyId id) const;
 
   std::unique_ptr<CheckpointWriter> checkpoint_; // with system.output.checkpoint
+  WallGeometry walls_;                           // /walls (see WallGeometry.hpp)
   void writeSummaries();
 
   std::vector<Index> rowIndex_;

@@ -107,7 +107,7 @@ struct Writer {
 } // namespace
 
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
-                     const std::vector<XdmfFrame>& frames) {
+                     const std::vector<XdmfFrame>& frames, const std::string& moreGrids) {
   Writer x;
   x.h5 = escape(h5Name);
   x.n = std::to_string(bodies);
@@ -137,7 +137,7 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
     x.vectorAttribute("angular_velocity", f, "/frames/angular_velocity");
     x.out += "  </Grid>\n";
   }
-  x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  x.out += "  </Grid>\n" + moreGrids + " </Domain>\n</Xdmf>\n";
   return std::move(x.out);
 }
 

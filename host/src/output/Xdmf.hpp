@@ -17,9 +17,10 @@ struct XdmfFrame {
 };
 
 // The whole sidecar for `frames` of `bodies` bodies stored in the HDF5 file
-// `h5Name` (a path relative to the sidecar, normally the basename).
+// `h5Name` (a path relative to the sidecar, normally the basename), and
+// `moreGrids` (the walls' collection) after the bodies'.
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
-                     const std::vector<XdmfFrame>& frames);
+                     const std::vector<XdmfFrame>& frames, const std::string& moreGrids = {});
 
 // The contact network sidecar: per frame, one line (Polyline cell) per contact
 // between the two bodies' positions, with the force, normal, overlap and

@@ -21,6 +21,7 @@ public:
   Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
                          const Vec3& p) const override;
   void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const override;
+  SurfaceTriangles surfaceTriangles(const Scalar* row, const DrawingRegion&) const override;
   std::vector<std::string> rowNames() const override { return {"radius", "half_length"}; }
 
   // The capsule's axis (local z) in the world frame.

@@ -81,6 +81,11 @@ void Mesh::bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, V
   hi = b.x[body] + rot * centre + e;
 }
 
+SurfaceTriangles Mesh::surfaceTriangles(const Scalar* row, const DrawingRegion&) const {
+  const TriangleMesh& m = mesh(row);
+  return {m.vertices, m.triangles};
+}
+
 Scalar Mesh::displaySize(const Scalar* row) const {
   return mesh(row).radius;
 }

@@ -26,6 +26,7 @@ public:
                          const Vec3& p) const override;
   void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const override;
   Scalar displaySize(const Scalar* row) const override;
+  SurfaceTriangles surfaceTriangles(const Scalar* row, const DrawingRegion&) const override;
   std::vector<std::string> rowNames() const override { return {"mesh", "scale", "triangles"}; }
 
   static const TriangleMesh& mesh(const Scalar* row);

@@ -46,6 +46,7 @@ public:
                          const Vec3& p) const override;
   void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const override;
   Scalar displaySize(const Scalar* row) const override { return row[Radius]; }
+  SurfaceTriangles surfaceTriangles(const Scalar* row, const DrawingRegion&) const override;
   std::vector<std::string> rowNames() const override;
 
   // The mesh a row refers to.

@@ -18,6 +18,7 @@ public:
   void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const override;
   // The row is empty: there is nothing to read a size from.
   Scalar displaySize(const Scalar*) const override { return 0; }
+  SurfaceTriangles surfaceTriangles(const Scalar* row, const DrawingRegion& region) const override;
   std::vector<std::string> rowNames() const override { return {}; }
 
   static Vec3 normal(const Quat& q) { return q * Vec3::UnitZ(); }

@@ -19,6 +19,7 @@ public:
   Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
                          const Vec3& p) const override;
   void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const override;
+  SurfaceTriangles surfaceTriangles(const Scalar* row, const DrawingRegion& region) const override;
   std::vector<std::string> rowNames() const override {
     return {"half_length_x", "half_length_y", "thickness"};
   }

@@ -20,6 +20,7 @@ public:
   MassProperties massProperties(const Scalar* row) const override;
   Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
                          const Vec3& p) const override;
+  SurfaceTriangles surfaceTriangles(const Scalar* row, const DrawingRegion& region) const override;
   std::vector<std::string> rowNames() const override;
 };
 

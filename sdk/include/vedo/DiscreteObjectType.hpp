@@ -6,6 +6,7 @@
 
 #include "vedo/Bodies.hpp"
 #include "vedo/Params.hpp"
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,20 @@ struct MassProperties {
   Vec3 inertiaPerMass = Vec3::Zero(); // principal moments / mass, body frame
   Scalar boundingRadius = 0;          // about the centre of mass; infinity if unbounded
   bool finite = true;                 // false: the body can only be fixed or prescribed
+};
+
+// A drawing of a body's surface as triangles in the body frame: what the
+// result file stores of walls, and ParaView draws the container from.
+struct SurfaceTriangles {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<Index, 3>> triangles;
+};
+
+// Where an unbounded surface is worth drawing: a centre (body frame) and a
+// half size about it, from the extent of the bounded bodies of the run.
+struct DrawingRegion {
+  Vec3 centre = Vec3::Zero();
+  Scalar halfSize = 1;
 };
 
 class DiscreteObjectType {
@@ -36,6 +51,11 @@ public:
   virtual Scalar displaySize(const Scalar* row) const { return row[0]; }
   // Names of the row's entries, for the HDF5 static table.
   virtual std::vector<std::string> rowNames() const = 0;
+  // The surface as triangles for output; none by default (particles are
+  // drawn as glyphs from their position and size instead).
+  virtual SurfaceTriangles surfaceTriangles(const Scalar* /*row*/, const DrawingRegion&) const {
+    return {};
+  }
 };
 
 } // namespace vedo
