@@ -30,15 +30,14 @@
 
 // Evaluated in the translation unit that includes it: a plugin's fingerprint
 // records how the plugin was built, the host's how the host was built.
-#define VEDO_BUILD_FINGERPRINT                                                                                                          \
-  VEDO_COMPILER                                                                                                                         \
-  ";cxx11abi=" VEDO_STR(_GLIBCXX_USE_CXX11_ABI) ";eigen=" VEDO_STR(EIGEN_WORLD_VERSION) "." VEDO_STR(EIGEN_MAJOR_VERSION) "." VEDO_STR( \
-      EIGEN_MINOR_VERSION) ";eigen_align=" VEDO_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) ";scalar="                                            \
-                                                                                  "double;"                                             \
-                                                                                  "sizeof_"                                             \
-                                                                                  "contact"                                             \
-                                                                                  "=" VEDO_STR(                                         \
-                                                                                      VEDO_CONTACT_SIZE)
+#define VEDO_BUILD_FINGERPRINT                                                                                                              \
+  VEDO_COMPILER                                                                                                                             \
+      ";cxx11abi=" VEDO_STR(_GLIBCXX_USE_CXX11_ABI) ";eigen=" VEDO_STR(EIGEN_WORLD_VERSION) "." VEDO_STR(EIGEN_MAJOR_VERSION) "." VEDO_STR( \
+          EIGEN_MINOR_VERSION) ";eigen_align=" VEDO_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) ";scalar="                                            \
+                                                                                      "double;"                                             \
+                                                                                      "sizeof_"                                             \
+                                                                                      "contact"                                             \
+                                                                                      "=" VEDO_STR(VEDO_CONTACT_SIZE)
 
 // sizeof(Contact) as a literal so that it can sit in the fingerprint string.
 #define VEDO_CONTACT_SIZE 152
