@@ -1,10 +1,11 @@
 # Capsules: the "capsule" shape (a cylinder with hemispherical ends) and its
-# sphere-capsule and capsule-capsule detectors.
+# sphere-capsule, capsule-capsule and capsule-plane detectors.
 vedo_add_plugin(capsules ENTRY src/Plugin.cpp
   SOURCES
     src/Capsule.cpp
     src/SphereCapsuleDetector.cpp
     src/CapsuleCapsuleDetector.cpp
+    src/CapsulePlaneDetector.cpp
     src/Drawing.cpp
     src/Registration.cpp)
 vedo_plugin_tests(capsules)

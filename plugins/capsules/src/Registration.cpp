@@ -2,6 +2,7 @@
 
 #include "Capsule.hpp"
 #include "CapsuleCapsuleDetector.hpp"
+#include "CapsulePlaneDetector.hpp"
 #include "SphereCapsuleDetector.hpp"
 
 namespace vedo::capsules {
@@ -28,6 +29,12 @@ void registerAll(Registrar& r) {
       "sphere-capsule", "sphere against the nearest point of a capsule's axis segment", "sphere"));
   r.addDetector(detector<CapsuleCapsuleDetector>(
       "capsule-capsule", "two capsules: nearest points of their axis segments", "capsule"));
+  // The walls plugin's plane (normal local +z, no row): i is the capsule.
+  DetectorFactory plane = detector<CapsulePlaneDetector>(
+      "capsule-plane", "capsule against a one-sided plane: a contact under each end that reaches it",
+      "capsule");
+  plane.shapeB = "plane";
+  r.addDetector(std::move(plane));
 }
 
 } // namespace vedo::capsules

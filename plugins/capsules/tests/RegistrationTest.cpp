@@ -6,7 +6,7 @@
 
 using namespace vedo;
 
-TEST_CASE("capsules plugin registers the capsule shape and its two detectors", "[capsules]") {
+TEST_CASE("capsules plugin registers the capsule shape and its three detectors", "[capsules]") {
   Registry registry;
   Registrar r(registry, "capsules");
   capsules::registerAll(r);
@@ -25,7 +25,12 @@ TEST_CASE("capsules plugin registers the capsule shape and its two detectors", "
     REQUIRE(d->make(Params()) != nullptr);
     CHECK(registry.detectorFor("capsule", other) == d); // unordered pair
   }
-  CHECK(r.registered().size() == 3);
+  const DetectorFactory* plane = registry.detectorFor("capsule", "plane");
+  REQUIRE(plane != nullptr);
+  CHECK(plane->name == "capsule-plane");
+  CHECK(plane->shapeA == "capsule");
+  CHECK(plane->make(Params())->maxPoints() == 2);
+  CHECK(r.registered().size() == 4);
 }
 
 TEST_CASE("the built capsules plugin loads through the host", "[capsules]") {
