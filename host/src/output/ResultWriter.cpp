@@ -20,6 +20,7 @@
 //             lines: centre i, point, point seen from j, centre j);
 //             line_nodes [K, 2] i64 (2k, 2k + 1); sidecar <basename>-contacts.xmf
 //   /checkpoint (with system.output.checkpoint): see CheckpointWriter.hpp
+//   /walls    (when fixed or prescribed bodies draw a surface): see WallGeometry.hpp
 //   /measurements/<name>   (one group per scenario measurement; attribute
 //             type; its summary values as double attributes, set on close)
 //             [T] time and one dataset per column, attribute unit
@@ -125,6 +126,7 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
     writeMeta(sim, pluginsDescription);
     writeStatic(sim);
     createSeries(sim);
+    walls_.create(file_, sim, ids_);
     contacts_ = sim.capturesContacts();
     if (contacts_) createContacts();
     file_.flush();
@@ -507,6 +509,7 @@ void ResultWriter::write(const Simulation& sim) {
       buf4_[4 * r + 3] = q.z();
     }
     orientation_.writeRows(t, 1, buf4_.data());
+    walls_.write(sim, t);
     if (contacts_) writeContacts(sim, t);
     if (checkpoint_) checkpoint_->write(sim, t, rowIndex_);
   } catch (...) {
@@ -544,6 +547,7 @@ void ResultWriter::rollback(std::uint64_t frames) noexcept {
     for (MeasurementOut& m : measurements_)
       for (h5::Dataset& d : m.columns) d.resize(frames);
     if (checkpoint_) checkpoint_->rollback(frames);
+    walls_.rollback(frames);
     if (contacts_) {
       cOffset_.resize(frames);
       cCount_.resize(frames);
@@ -565,7 +569,8 @@ void ResultWriter::flushNow() {
     // The first sidecar may not replace a file that was there before the
     // run (unless overwrite); later ones replace the run's own.
     const bool replace = options_.overwrite || xmfFrames_ != ~std::uint64_t(0);
-    writeFileAtomically(xmfPath_, xdmfText(h5Name_, n_, frames_, names_), replace);
+    writeFileAtomically(
+        xmfPath_, xdmfText(h5Name_, n_, frames_, names_, walls_.xdmf(h5Name_, frames_)), replace);
     if (contacts_)
       writeFileAtomically(contactsXmfPath_,
                           xdmfContactsText(h5Name_, lineNodeRows_, contactRows_, frames_), replace);
@@ -577,6 +582,7 @@ void ResultWriter::flushNow() {
 void ResultWriter::releaseDatasets() {
   series_.clear();
   if (checkpoint_) checkpoint_->release();
+  walls_.release();
   measurements_.clear();
   for (h5::Dataset* d : {&cOffset_, &cCount_, &cRows_, &cIds_, &cGroup_, &cPoint_, &cNormal_,
                          &cForce_, &cOverlap_, &cEnds_, &cLineNodes_})

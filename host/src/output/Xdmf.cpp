@@ -108,7 +108,8 @@ struct Writer {
 } // namespace
 
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
-                     const std::vector<XdmfFrame>& frames, const XdmfNames& names) {
+                     const std::vector<XdmfFrame>& frames, const XdmfNames& names,
+                     const std::string& moreGrids) {
   // Field data (Center="Grid"): one array per name, its value the index.
   std::string table;
   for (const auto& [kind, list] :
@@ -155,7 +156,7 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
     x.out += table;
     x.out += "  </Grid>\n";
   }
-  x.out += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  x.out += "  </Grid>\n" + moreGrids + " </Domain>\n</Xdmf>\n";
   return std::move(x.out);
 }
 

@@ -25,9 +25,11 @@ struct XdmfNames {
 };
 
 // The whole sidecar for `frames` of `bodies` bodies stored in the HDF5 file
-// `h5Name` (a path relative to the sidecar, normally the basename).
+// `h5Name` (a path relative to the sidecar, normally the basename), and
+// `moreGrids` (the walls' collection) after the bodies'.
 std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
-                     const std::vector<XdmfFrame>& frames, const XdmfNames& names = {});
+                     const std::vector<XdmfFrame>& frames, const XdmfNames& names = {},
+                     const std::string& moreGrids = {});
 
 // The contact network sidecar: per frame, a spatial collection of two grids
 // with one line (Polyline cell) per contact each: the first body's centre to

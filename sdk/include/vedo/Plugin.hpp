@@ -13,8 +13,9 @@
 #include <cstdio>
 #include <exception>
 
-// 2: the registry holds measurements.
-#define VEDO_PLUGIN_ABI 2u
+// 2: the registry holds measurements. 3: shapes draw their surface
+// (DiscreteObjectType::surfaceTriangles).
+#define VEDO_PLUGIN_ABI 3u
 
 #define VEDO_STR2(x) #x
 #define VEDO_STR(x) VEDO_STR2(x)
