@@ -25,10 +25,10 @@ models:
   mor: {shape: sphere, radius: 0.003, density: 2300, group: mortar}
   floor: {shape: plate, half_length_x: 0.36, half_length_y: 0.11, density: 0, behavior: fixed, group: walls}
   side: {shape: plate, half_length_x: 0.36, half_length_y: 0.3, density: 0, behavior: fixed, group: walls}
-  back: {shape: plate, half_length_x: 0.3, half_length_y: 0.11, density: 0, behavior: fixed, group: walls}
-  front: {shape: plate, half_length_x: 0.225, half_length_y: 0.11, density: 0, behavior: fixed, group: walls}
-  end: {shape: plate, half_length_x: 0.075, half_length_y: 0.11, density: 0, behavior: fixed, group: walls}
-  gate: {shape: plate, half_length_x: 0.2, half_length_y: 0.11, density: 0, group: walls, behavior: {law: prescribed, velocity: [0, 0, 0.5]}}
+  back: {shape: plate, half_length_x: 0.11, half_length_y: 0.3, density: 0, behavior: fixed, group: walls}
+  front: {shape: plate, half_length_x: 0.11, half_length_y: 0.225, density: 0, behavior: fixed, group: walls}
+  end: {shape: plate, half_length_x: 0.11, half_length_y: 0.075, density: 0, behavior: fixed, group: walls}
+  gate: {shape: plate, half_length_x: 0.11, half_length_y: 0.2, density: 0, group: walls, behavior: {law: prescribed, velocity: [0, 0, 0.5]}}
   bar: {shape: cylinder, radius: 0.006, half_length: 0.075, density: 7800, behavior: fixed, group: walls}
 objects:
   - {model: floor, position: [0.25, 0, 0], axis: [0, 0, 1]}

@@ -24,8 +24,8 @@ system:
 models:
   agg: {shape: sphere, radius: 0.006, density: 2650, group: aggregate}
   mor: {shape: sphere, radius: 0.003, density: 2300, group: mortar}
-  throat: {shape: plate, half_length_x: 0.075, half_length_y: 0.0425, density: 0, behavior: fixed, group: walls}
-  slope: {shape: plate, half_length_x: 0.240442, half_length_y: 0.0425, density: 0, behavior: fixed, group: walls}
+  throat: {shape: plate, half_length_x: 0.0425, half_length_y: 0.075, density: 0, behavior: fixed, group: walls}
+  slope: {shape: plate, half_length_x: 0.0425, half_length_y: 0.240442, density: 0, behavior: fixed, group: walls}
   face: {shape: plate, half_length_x: 0.2675, half_length_y: 0.2975, density: 0, behavior: fixed, group: walls}
   gate: {shape: plate, half_length_x: 0.25, half_length_y: 0.0475, density: 0, group: walls, behavior: {law: prescribed, velocity: [-0.5, 0, 0]}}
 objects:

@@ -8,6 +8,7 @@ add_library(vedo-sdk SHARED
   src/Registry.cpp
   src/DOWorld.cpp
   src/Generators.cpp
+  src/SizeDistribution.cpp
   src/BroadPhase.cpp
   src/Simulation.cpp
   src/Stepping.cpp
@@ -15,6 +16,7 @@ add_library(vedo-sdk SHARED
   src/BuiltinMotion.cpp
   src/ConstrainedMotion.cpp
   src/ZoneOfInterest.cpp
+  src/Insertion.cpp
   src/Relaxation.cpp
   src/ExplicitMediator.cpp
   src/Checkpoint.cpp

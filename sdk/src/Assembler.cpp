@@ -173,19 +173,57 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
     info.push_back(std::move(mi));
   }
 
-  // Bodies.
+  std::vector<std::vector<Index>> pendingRules;
+  std::vector<std::vector<Scalar>> pendingMass;
+  std::vector<BodyId> pendingFirst;
+  // Bodies. A body with its own size (a size distribution) gets its own
+  // shape row and mass properties: the model's with radius = size / 2.
+  std::map<std::pair<std::uint32_t, Scalar>, ModelInfo> sized;
+  const auto infoOf = [&](const DOStatus& s) -> const ModelInfo& {
+    if (!(s.size > 0)) return info[s.model];
+    const auto key = std::make_pair(s.model, s.size);
+    if (auto it = sized.find(key); it != sized.end()) return it->second;
+    const DOModel& m = w.models[s.model];
+    ModelInfo mi = info[s.model];
+    RawParams p = m.shapeParams;
+    const auto radius = p.find("radius");
+    if (radius == p.end())
+      throw InputError(s.loc, "a size distribution sets the shape's 'radius'; shape '" + m.shape +
+                                  "' of model '" + m.name + "' has none given");
+    radius->second.kind = ParamKind::Scalar;
+    radius->second.scalar = s.size / 2;
+    const auto& sf = reg.shape(m.shape, m.shapeLoc);
+    mi.row = sim.shapes[mi.shape].type->shapeRow(
+        Params::validate(sf.params, p, s.loc, "shape '" + m.shape + "' of model '" + m.name + "'"));
+    mi.mp = sim.shapes[mi.shape].type->massProperties(mi.row.data());
+    mi.mass = mi.mp.finite ? m.density * mi.mp.volume : 0;
+    mi.inertialMass = mi.mass * m.densityFactor;
+    return sized.emplace(key, std::move(mi)).first->second;
+  };
   if (makeBodies) {
-    BodyStore& b = sim.bodies;
-    b.resize(w.bodies.size());
+    std::size_t nPending = 0;
+    for (const auto& s : w.bodies) nPending += s.insert >= 0;
+    BodyStore& pend = sim.pendingBodies;
+    sim.bodies.resize(w.bodies.size() - nPending);
+    pend.resize(nPending);
+    std::vector<std::vector<Index>> ruleRows(w.inserts.size());
+    std::vector<std::vector<Scalar>> ruleMass(w.inserts.size());
+    std::vector<BodyId> ruleFirst(w.inserts.size(), 0);
+    std::size_t nb = 0, np = 0;
     std::set<BodyId> used;
     for (const auto& s : w.bodies)
       if (s.id) used.insert(s.id);
     BodyId next = 1;
     std::set<BodyId> seen;
-    for (std::size_t k = 0; k < w.bodies.size(); ++k) {
-      const DOStatus& s = w.bodies[k];
+    for (std::size_t n = 0; n < w.bodies.size(); ++n) {
+      const DOStatus& s = w.bodies[n];
       if (s.model >= info.size()) throw InputError(s.loc, "body refers to an unknown model");
-      const ModelInfo& mi = info[s.model];
+      const ModelInfo& mi = infoOf(s);
+      const bool later = s.insert >= 0;
+      if (later && std::size_t(s.insert) >= w.inserts.size())
+        throw InputError(s.loc, "body refers to an unknown insert rule");
+      BodyStore& b = later ? pend : sim.bodies;
+      const std::size_t k = later ? np++ : nb++;
       BodyId id = s.id;
       if (!id) {
         while (used.count(next)) ++next;
@@ -210,7 +248,19 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
       b.shape[k] = mi.shape;
       b.motion[k] = s.model;
       b.shapeRow[k] = sim.shapes[mi.shape].table.addRow(mi.row);
+      if (later) {
+        const std::size_t r = std::size_t(s.insert);
+        if (ruleRows[r].empty()) ruleFirst[r] = id;
+        if (id != ruleFirst[r] + ruleRows[r].size())
+          throw InputError(s.loc, "the bodies of an insert rule need consecutive ids");
+        ruleRows[r].push_back(Index(k));
+        ruleMass[r].push_back(mi.mass);
+        b.x[k] = b.x0[k] = Vec3::Constant(std::numeric_limits<Scalar>::quiet_NaN());
+      }
     }
+    pendingRules = std::move(ruleRows);
+    pendingMass = std::move(ruleMass);
+    pendingFirst = std::move(ruleFirst);
     if (!used.empty() && *used.rbegin() > 100000000ull)
       throw InputError(w.bodies.front().loc, "body ids must be below 1e8");
   }
@@ -351,6 +401,9 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
   for (const auto& mi : info)
     if (std::isfinite(mi.mp.boundingRadius) && mi.mp.boundingRadius > 0)
       rmin = std::min(rmin, mi.mp.boundingRadius);
+  for (const auto& [key, mi] : sized)
+    if (std::isfinite(mi.mp.boundingRadius) && mi.mp.boundingRadius > 0)
+      rmin = std::min(rmin, mi.mp.boundingRadius);
   const Scalar skin = sys.skin > 0 ? sys.skin : (std::isfinite(rmin) ? 0.2 * rmin : 1e-3);
   const auto nSteps = std::uint64_t(std::llround(sys.endTime / sys.dt));
   const Scalar every = sys.outputEvery > 0 ? sys.outputEvery : sys.endTime / 100;
@@ -364,6 +417,8 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
                 sys.periodic, sys.boxLo, sys.boxHi);
   sim.setInteractionLookup(std::move(lookup), nS, nG);
   if (sys.zone) sim.setZone(sys.zoneLo, sys.zoneHi);
+  for (std::size_t r = 0; r < pendingRules.size(); ++r)
+    sim.addInsertion(w.inserts[r], pendingFirst[r], std::move(pendingRules[r]), pendingMass[r]);
 
   for (const auto& ms : w.measurements) {
     const auto& mf = reg.measurement(ms.type, ms.typeLoc);
@@ -383,7 +438,7 @@ Assembly build(const DOWorld& w, const Registry& reg, bool makeBodies) {
 
 Assembly assemble(const DOWorld& world, const Registry& registry) {
   Assembly a = build(world, registry, true);
-  if (a.simulation->bodies.size() == 0)
+  if (a.simulation->bodies.size() == 0 && a.simulation->pendingBodies.size() == 0)
     throw InputError(world.system.loc, "the scenario places no bodies (objects: is empty)");
   a.simulation->initialize();
   const SystemParameter& sys = world.system;

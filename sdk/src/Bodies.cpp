@@ -65,6 +65,27 @@ void BodyStore::permute(const std::vector<Index>& perm) {
   permuteArray(shapeRow, u32, perm);
 }
 
+void BodyStore::append(const BodyStore& o, Index k) {
+  x.push_back(o.x[k]);
+  v.push_back(o.v[k]);
+  q.push_back(o.q[k]);
+  w.push_back(o.w[k]);
+  f.push_back(o.f[k]);
+  t.push_back(o.t[k]);
+  mass.push_back(o.mass[k]);
+  invMass.push_back(o.invMass[k]);
+  inertia.push_back(o.inertia[k]);
+  invInertia.push_back(o.invInertia[k]);
+  radius.push_back(o.radius[k]);
+  id.push_back(o.id[k]);
+  model.push_back(o.model[k]);
+  group.push_back(o.group[k]);
+  shape.push_back(o.shape[k]);
+  motion.push_back(o.motion[k]);
+  shapeRow.push_back(o.shapeRow[k]);
+  x0.push_back(o.x0[k]);
+}
+
 Index ShapeTable::addRow(const std::vector<Scalar>& values) {
   if (stride == 0) stride = values.size();
   const Index r = Index(rows());

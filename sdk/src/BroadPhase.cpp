@@ -183,7 +183,7 @@ void BroadPhase::wrap(BodyStore& b) const {
   }
 }
 
-void BroadPhase::classify(const BodyStore& b) {
+void BroadPhase::classify(const BodyStore& b, const BodyStore* more) {
   classified_ = true;
   // "Large" bodies (walls, sieves, unbounded planes, bodies much bigger than
   // the typical one) are tested against small ones by their surface distance
@@ -191,6 +191,10 @@ void BroadPhase::classify(const BodyStore& b) {
   std::vector<Scalar> r;
   for (std::size_t k = 0; k < b.size(); ++k)
     if (std::isfinite(b.radius[k])) r.push_back(b.radius[k]);
+  // `more`: bodies that enter later (insertion) count as the typical ones too.
+  if (more)
+    for (Scalar x : more->radius)
+      if (std::isfinite(x)) r.push_back(x);
   Scalar median = 0;
   if (!r.empty()) {
     std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());

@@ -82,8 +82,9 @@ void Simulation::initialize() {
   const int nt = threads();
   scratch_.clear();
   for (int k = 0; k < nt; ++k) scratch_.push_back(std::make_unique<ThreadScratch>());
-  broad_.classify(bodies);
+  broad_.classify(bodies, &pendingBodies);
   rebuildIdMap();
+  insertDue(); // the rules that start at t = 0
   refreshNeighbours(true);
   computeImpacts();
 }
@@ -675,7 +676,10 @@ void Simulation::round(bool fusedStart) {
   moveBodies(fusedStart ? Half::SecondThenFirst : Half::First);
   t_ = Scalar(step_ + 1) * dt_;
   ++step_;
-  refreshNeighbours(canonical, canonical);
+  // New bodies enter at the drifted positions of the others, before the
+  // impacts of this step are computed for all.
+  const bool added = !insertions.empty() && insertDue() > 0;
+  refreshNeighbours(canonical || added, canonical);
   computeImpacts();
   checkOverlap(true);
 }
@@ -686,7 +690,7 @@ void Simulation::advance(std::uint64_t n) {
   bool fused = false; // the bodies wait for the second half kick of the last round
   std::uint64_t done = 0;
   while (done < n) {
-    if (part_->nt == 1 || isCheckpointStep()) {
+    if (part_->nt == 1 || isCheckpointStep() || insertionDueAt(step_ + 1)) {
       round(fused);
       ++done;
     } else {
@@ -731,6 +735,8 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
     for (std::uint64_t r = 0; r < maxRounds; ++r) {
       // Leaving a checkpointed state needs the canonical rebuild: not here.
       if (r > 0 && checkpointing_ && isOutputStepAt(s)) break;
+      // So does an insertion step (round() places the bodies).
+      if (r > 0 && !insertions.empty() && insertionDueAt(s + 1)) break;
       const Half half = (r > 0 || fusedStart) ? Half::SecondThenFirst : Half::First;
       auto tm = StepClock::now();
       // Inner bodies: their impacts are complete and nobody else reads them.

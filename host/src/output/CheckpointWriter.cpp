@@ -19,6 +19,15 @@ CheckpointWriter::CheckpointWriter(h5::Location& file, const Simulation& sim, st
   counters_ = cp.createExtendible<double>("counters", {6}, {kRowsChunk, 6});
   counters_.setAttribute("columns", std::vector<std::string>{"time", "step", "dissipated",
                                                              "exchanged", "rebuilds", "removed"});
+  // Per insert rule: bodies in and failed insertion steps (the rest of an
+  // inserter's state follows from the step and the bodies).
+  rules_ = sim.insertions.size();
+  if (rules_ > 0) {
+    inserted_ =
+        cp.createExtendible<std::uint64_t>("inserted", {2 * rules_}, {kRowsChunk, 2 * rules_});
+    inserted_.setAttribute("columns", std::string("inserted count of each rule, then the failed "
+                                                  "insertion steps of each rule"));
+  }
   force_ = cp.createExtendible<double>("force", {n_, 3}, {1, chunkRows, 3}, c);
   torque_ = cp.createExtendible<double>("torque", {n_, 3}, {1, chunkRows, 3}, c);
   reference_ = cp.createExtendible<double>("reference_position", {n_, 3}, {1, chunkRows, 3}, c);
@@ -49,6 +58,15 @@ void CheckpointWriter::write(const Simulation& sim, std::uint64_t frame,
   for (h5::Dataset* d : {&valid_, &counters_, &force_, &torque_, &reference_}) d->resize(frame + 1);
   valid_.writeRows(frame, 1, &valid);
   counters_.writeRows(frame, 1, counters);
+  if (rules_ > 0) {
+    std::vector<std::uint64_t> row(2 * rules_);
+    for (std::size_t k = 0; k < rules_; ++k) {
+      row[k] = sim.insertions[k].inserted;
+      row[rules_ + k] = sim.insertions[k].failedSteps;
+    }
+    inserted_.resize(frame + 1);
+    inserted_.writeRows(frame, 1, row.data());
+  }
   const auto vec3 = [&](h5::Dataset& d, const std::vector<Vec3>& field) {
     buf_.resize(3 * n_);
     for (std::size_t r = 0; r < n_; ++r) {
@@ -83,6 +101,7 @@ void CheckpointWriter::write(const Simulation& sim, std::uint64_t frame,
 
 void CheckpointWriter::rollback(std::uint64_t frames) {
   for (h5::Dataset* d : {&valid_, &counters_, &force_, &torque_, &reference_}) d->resize(frames);
+  if (rules_ > 0) inserted_.resize(frames);
   for (Group& G : groups_) {
     // Offsets of the frames kept say where their rows end.
     std::uint64_t keep = 0;
@@ -99,6 +118,7 @@ void CheckpointWriter::rollback(std::uint64_t frames) {
 
 void CheckpointWriter::release() {
   for (h5::Dataset* d : {&valid_, &counters_, &force_, &torque_, &reference_}) *d = {};
+  inserted_ = {};
   groups_.clear();
 }
 

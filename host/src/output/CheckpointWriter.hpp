@@ -43,6 +43,8 @@ private:
   };
   std::uint64_t n_;
   h5::Dataset valid_, counters_, force_, torque_, reference_;
+  h5::Dataset inserted_; // [T, 2 x rules]: see the constructor
+  std::size_t rules_ = 0;
   std::vector<Group> groups_;
   std::vector<double> buf_;
 };

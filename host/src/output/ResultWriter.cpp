@@ -108,8 +108,12 @@ ResultWriter::ResultWriter(const std::string& path, const Simulation& sim,
                            const std::string& pluginsDescription, const ResultOptions& options)
     : path_(path), xmfPath_(sidecarPath(path)), h5Name_(baseName(path)), options_(options) {
   const BodyStore& b = sim.bodies;
-  n_ = b.size();
+  // Bodies still to enter (insertion) have their rows from the start, NaN
+  // until they are in.
+  n_ = b.size() + sim.pendingCount();
   ids_ = b.id;
+  for (const InsertionState& r : sim.insertions)
+    for (std::uint64_t seq = r.inserted; seq < r.count(); ++seq) ids_.push_back(r.firstId + seq);
   std::sort(ids_.begin(), ids_.end());
   if (std::adjacent_find(ids_.begin(), ids_.end()) != ids_.end()) {
     throw std::runtime_error("result output: body ids are not unique");
@@ -173,8 +177,14 @@ void ResultWriter::writeStatic(const Simulation& sim) {
   mapRows(sim);
   std::vector<std::uint32_t> model(n_), group(n_), shape(n_);
   std::vector<double> radius(n_), diameter(n_), mass(n_);
+  // A body still to enter is described by its waiting row.
+  const auto source = [&](std::size_t r) -> std::pair<const BodyStore*, Index> {
+    if (rowIndex_[r] != kNoIndex) return {&b, rowIndex_[r]};
+    return {&sim.pendingBodies, sim.pendingRow(ids_[r])};
+  };
   for (std::size_t r = 0; r < n_; ++r) {
-    const Index k = rowIndex_[r];
+    const auto [store, k] = source(r);
+    const BodyStore& b = *store;
     model[r] = b.model[k];
     group[r] = b.group[k];
     shape[r] = b.shape[k];
@@ -210,7 +220,8 @@ void ResultWriter::writeStatic(const Simulation& sim) {
     std::vector<BodyId> ids;
     std::vector<double> table;
     for (std::size_t r = 0; r < n_; ++r) {
-      const Index k = rowIndex_[r];
+      const auto [store, k] = source(r);
+      const BodyStore& b = *store;
       if (b.shape[k] != s) continue;
       ids.push_back(ids_[r]);
       const Scalar* row = kind.table.row(b.shapeRow[k]);
@@ -378,6 +389,36 @@ void ResultWriter::addMeasurement(const std::string& name, const std::string& ty
   measurements_.push_back(std::move(out));
 }
 
+void ResultWriter::writeInsertions(const Simulation& sim) {
+  if (sim.insertions.empty()) return;
+  h5::Group all = file_.exists("insert") ? file_.openGroup("insert") : file_.createGroup("insert");
+  for (std::size_t k = 0; k < sim.insertions.size(); ++k) {
+    const InsertionState& r = sim.insertions[k];
+    const std::string key = std::to_string(k);
+    h5::Group g = all.exists(key) ? all.openGroup(key) : all.createGroup(key);
+    const SizeStatistics st = sim.insertedStatistics(k);
+    g.setAttribute("model", r.spec.model);
+    g.setAttribute("source", r.spec.loc.str());
+    g.setAttribute("requested_count", std::uint64_t(r.count()));
+    g.setAttribute("requested_mass", double(r.cumMass.empty() ? 0 : r.cumMass.back()));
+    g.setAttribute("inserted_count", std::uint64_t(r.inserted));
+    g.setAttribute("inserted_mass", double(st.mass));
+    g.setAttribute("not_placed", std::uint64_t(r.count() - r.inserted));
+    g.setAttribute("failed_steps", std::uint64_t(r.failedSteps));
+    g.setAttribute("complete", std::uint8_t(r.inserted == r.count()));
+    const std::pair<const char*, Scalar> sizes[] = {{"mean_diameter", st.meanDiameter},
+                                                    {"min_diameter", st.minDiameter},
+                                                    {"max_diameter", st.maxDiameter},
+                                                    {"d10_number", st.d10Number},
+                                                    {"d50_number", st.d50Number},
+                                                    {"d90_number", st.d90Number},
+                                                    {"d10_mass", st.d10Mass},
+                                                    {"d50_mass", st.d50Mass},
+                                                    {"d90_mass", st.d90Mass}};
+    for (const auto& [name, v] : sizes) g.setAttribute(name, double(v));
+  }
+}
+
 void ResultWriter::writeSummaries() {
   for (MeasurementOut& m : measurements_)
     for (const SummaryValue& v : m.measurement->summary()) {
@@ -459,6 +500,7 @@ void ResultWriter::write(const Simulation& sim) {
     orientation_.writeRows(t, 1, buf4_.data());
     if (contacts_) writeContacts(sim, t);
     if (checkpoint_) checkpoint_->write(sim, t, rowIndex_);
+    writeInsertions(sim); // what is in so far: complete at the last frame
   } catch (...) {
     rollback(t);
     throw;

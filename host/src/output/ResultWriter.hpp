@@ -97,6 +97,7 @@ private:
 
   std::unique_ptr<CheckpointWriter> checkpoint_; // with system.output.checkpoint
   void writeSummaries();
+  void writeInsertions(const Simulation& sim); // /insert/<k>: what each insert rule placed
 
   std::vector<Index> rowIndex_;
   std::vector<double> buf3_, buf4_;

@@ -4,6 +4,7 @@
 #include "plugins/PluginLoader.hpp"
 #include "run/Progress.hpp"
 #include "run/Restart.hpp"
+#include "run/WallGaps.hpp"
 #include "scenario/ScenarioReader.hpp"
 
 #include "vedo/Assembler.hpp"
@@ -120,6 +121,9 @@ int runCommand(const Options& o) {
         readScenarioText(restart.scenarioText, restart.scenarioFile, dir.empty() ? "." : dir, reg);
   }
   Assembly a = assemble(world, reg);
+  for (const std::string& w :
+       describeWallGaps(wallGaps(*a.simulation), *a.simulation, world.bodies))
+    std::fprintf(stderr, "vedo-sim: warning: %s\n", w.c_str());
   std::vector<DOStatus>().swap(world.bodies); // the BodyStore holds them now
   Simulation& sim = *a.simulation;
   if (!o.restart.empty()) {
@@ -198,6 +202,30 @@ int runCommand(const Options& o) {
                 double(sim.zoneLo().x()), double(sim.zoneLo().y()), double(sim.zoneLo().z()),
                 double(sim.zoneHi().x()), double(sim.zoneHi().y()), double(sim.zoneHi().z()),
                 (unsigned long long)sim.removedCount());
+  for (std::size_t k = 0; k < sim.insertions.size(); ++k) {
+    const InsertionState& r = sim.insertions[k];
+    const SizeStatistics st = sim.insertedStatistics(k);
+    std::printf("  insert %zu (model '%s', %s): %llu of %llu bodies, %.6g kg; diameter d10/d50/d90 "
+                "by number %.4g/%.4g/%.4g m, by mass %.4g/%.4g/%.4g m\n",
+                k, r.spec.model.c_str(), r.spec.loc.str().c_str(), (unsigned long long)r.inserted,
+                (unsigned long long)r.count(), double(st.mass), double(st.d10Number),
+                double(st.d50Number), double(st.d90Number), double(st.d10Mass), double(st.d50Mass),
+                double(st.d90Mass));
+    if (r.inserted < r.count()) {
+      const bool over = sim.stepIndex() >= r.lastStep;
+      std::printf("    NOT COMPLETE: %llu bodies %s (no free place found at %llu insertion "
+                  "steps)\n",
+                  (unsigned long long)(r.count() - r.inserted),
+                  over ? "could not be placed by the rule's end" : "still to come",
+                  (unsigned long long)r.failedSteps);
+      if (over)
+        std::fprintf(stderr,
+                     "vedo-sim: warning: %s: insert %zu placed %llu of its %llu bodies; the "
+                     "region was full (see /insert/%zu in the result file)\n",
+                     r.spec.loc.str().c_str(), k, (unsigned long long)r.inserted,
+                     (unsigned long long)r.count(), k);
+    }
+  }
   std::printf("  time: contacts %.6f s (detection %.6f s, impact solving %.6f s), motion %.6f s, "
               "neighbours %.6f s, output %.6f s\n",
               tm.detectSolve, tm.detect, tm.solve, tm.motion, tm.neighbours, obs.outputSeconds);

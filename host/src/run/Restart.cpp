@@ -62,9 +62,27 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
   }
 
   const auto ids = f.openGroup("static").openDataset("id").read<std::uint64_t>();
-  if (ids.size() != sim.bodies.size())
-    bad(path, std::to_string(ids.size()) + " bodies in the file, " +
-                  std::to_string(sim.bodies.size()) + " made by its scenario now");
+  const std::size_t made = sim.bodies.size() + sim.pendingCount();
+  if (ids.size() != made)
+    bad(path, std::to_string(ids.size()) + " bodies in the file, " + std::to_string(made) +
+                  " made by its scenario now");
+  // Insertion: the bodies each rule had placed by this frame enter first
+  // (their state is read below with the others').
+  const std::size_t rules = sim.insertions.size();
+  if (rules > 0 || cp.exists("inserted")) {
+    if (!cp.exists("inserted"))
+      bad(path, "its scenario inserts bodies but the file records no insertion state");
+    const auto row = cp.openDataset("inserted").readRows<std::uint64_t>(at, 1);
+    if (row.size() != 2 * rules)
+      bad(path, "the file records " + std::to_string(row.size() / 2) +
+                    " insert rules, its scenario has " + std::to_string(rules));
+    try {
+      sim.restoreInsertions({row.begin(), row.begin() + std::ptrdiff_t(rules)},
+                            {row.begin() + std::ptrdiff_t(rules), row.end()});
+    } catch (const Error& e) {
+      bad(path, e.what());
+    }
+  }
   h5::Group fr = f.openGroup("frames");
   const auto x = fr.openDataset("position").readRows<double>(at, 1);
   const auto v = fr.openDataset("velocity").readRows<double>(at, 1);
@@ -79,6 +97,7 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
   BodyStore& b = sim.bodies;
   for (std::size_t r = 0; r < ids.size(); ++r) {
     const Index k = sim.indexOf(ids[r]);
+    if (k == kNoIndex && sim.pendingRow(ids[r]) != kNoIndex) continue; // not in yet
     if (k == kNoIndex || k >= b.size() || b.id[k] != ids[r])
       bad(path, "body id " + std::to_string(ids[r]) + " is not made by its scenario now");
     if (std::isnan(x[3 * r])) { // removed by the zone of interest before this frame

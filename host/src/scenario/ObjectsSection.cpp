@@ -1,6 +1,7 @@
 // `objects:` -> DOStatus: single bodies and the generators (lattice,
 // random_fill, file) that expand into many.
 #include "scenario/BodyFile.hpp"
+#include "scenario/BodyFrame.hpp"
 #include "scenario/Sections.hpp"
 #include "vedo/Generators.hpp"
 #include <algorithm>
@@ -13,7 +14,7 @@ namespace vedo::host::scenario {
 namespace {
 
 const std::vector<std::string> kBodyKeys{"model",       "position", "velocity", "angular_velocity",
-                                         "orientation", "axis",     "id"};
+                                         "orientation", "axis",     "x_axis",   "id"};
 const std::vector<std::string> kGenerators{"lattice", "random_fill", "file", "ring"};
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {
@@ -42,11 +43,17 @@ Quat orientationOf(const Entry& e) {
   return r.normalized();
 }
 
-// The shortest-arc rotation taking the body's local +z to `axis`.
-Quat axisOrientation(const Entry& e) {
+// Local z along `axis`, the in-plane turn by `x_axis` or the rule of
+// BodyFrame.hpp (local y up).
+Quat axisOrientation(const Entry& e, const Entry* xAxis) {
   const Vec3 a = vector3(e);
   if (!(a.norm() > 1e-12)) fail(e.loc, e.path + ": a zero vector is no direction");
-  return Quat::FromTwoVectors(Vec3::UnitZ(), a.normalized());
+  if (!xAxis) return bodyFrame(a);
+  const Vec3 x = vector3(*xAxis);
+  if (inPlane(x, a.normalized()).isZero(0))
+    fail(xAxis->loc, xAxis->path + ": x_axis must not be zero or parallel to 'axis' (" +
+                         e.loc.str() + "); it is projected onto the plane normal to the axis");
+  return bodyFrame(a, x);
 }
 
 void readBody(Context& c, const Entry& item) {
@@ -69,8 +76,11 @@ void readBody(Context& c, const Entry& item) {
     fail(later.keyLoc, item.path + ": give 'orientation' or 'axis', not both ('" + earlier.key +
                            "' at " + earlier.keyLoc.str() + ")");
   }
+  const Entry* xAxis = m.find("x_axis");
+  if (xAxis && !axis)
+    fail(xAxis->keyLoc, item.path + ": 'x_axis' turns a body about its 'axis'; give 'axis' too");
   if (q) b.orientation = orientationOf(*q);
-  if (axis) b.orientation = axisOrientation(*axis);
+  if (axis) b.orientation = axisOrientation(*axis, xAxis);
   if (const Entry* id = m.find("id")) {
     b.id = unsigned64(*id);
     if (b.id == 0) expected(*id, "an id >= 1");

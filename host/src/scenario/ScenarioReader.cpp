@@ -12,7 +12,7 @@ using namespace scenario;
 namespace {
 
 const std::vector<std::string> kTopKeys{"vedo",    "plugins",      "system",      "models",
-                                        "objects", "interactions", "measurements"};
+                                        "objects", "interactions", "measurements", "insert"};
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -88,6 +88,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
   readSystem(c, top.require("system", "dt, end_time, ..."));
   readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
   readObjects(c, top.require("objects", "a list of bodies and generators"));
+  if (const Entry* i = top.find("insert")) readInserts(c, *i);
   if (const Entry* i = top.find("interactions")) readInteractions(c, *i);
   if (const Entry* m = top.find("measurements")) readMeasurements(c, *m);
   return world;

@@ -26,5 +26,6 @@ void readModels(Context& c, const Entry& models);
 void readObjects(Context& c, const Entry& objects);
 void readInteractions(Context& c, const Entry& interactions);
 void readMeasurements(Context& c, const Entry& measurements);
+void readInserts(Context& c, const Entry& insert); // InsertSection.cpp
 
 } // namespace vedo::host::scenario

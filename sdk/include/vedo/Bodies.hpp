@@ -40,6 +40,8 @@ struct BodyStore {
   // Reorders every array so that new position k holds old body perm[k]; a
   // shorter perm keeps only the bodies it lists.
   void permute(const std::vector<Index>& perm);
+  // Appends body k of `from` (every array).
+  void append(const BodyStore& from, Index k);
 };
 
 // Per-shape parameter table (the DOModel's shape attributes per body). Rows

@@ -62,7 +62,7 @@ public:
   void renumber(const BodyStore& b, const std::vector<Index>& where);
 
   // Decides the radius above which bodies are "large"; once per run.
-  void classify(const BodyStore& b);
+  void classify(const BodyStore& b, const BodyStore* more = nullptr);
 
 private:
   void keepReference(const BodyStore& b); // positions and orientations of the build

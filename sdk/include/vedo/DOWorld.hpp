@@ -67,6 +67,39 @@ struct DOStatus {
   Vec3 velocity = Vec3::Zero();
   Quat orientation = Quat::Identity();
   Vec3 angularVelocity = Vec3::Zero();
+  // > 0: this body's diameter, in m (a size distribution): the shape's
+  // `radius` parameter is size / 2 instead of the model's.
+  Scalar size = 0;
+  // >= 0: the body enters during the run by DOWorld::inserts[insert];
+  // until then it is not in the simulation (its position is unused).
+  int insert = -1;
+  SourceLoc loc;
+};
+
+// One `insert:` entry: bodies that enter during the run, drawn in advance
+// (sizes, ids) as DOStatus entries with `insert` set, placed at run time
+// without overlap (Insertion.cpp).
+struct InsertSpec {
+  enum class Region { Box, Cylinder, Rectangle, Disc } region = Region::Box;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero(); // Box
+  // Cylinder: base centre, unit axis, radius, height. Rectangle and Disc (a
+  // face): centre, unit normal (axis), in-plane unit directions ex, ey, half
+  // lengths hx, hy (Rectangle) or radius (Disc); centres are placed on it.
+  Vec3 centre = Vec3::Zero(), axis = Vec3::UnitZ(), ex = Vec3::UnitX(), ey = Vec3::UnitY();
+  Scalar radius = 0, height = 0, hx = 0, hy = 0;
+  Scalar start = 0, end = 0; // s: the bodies are due in [start, end]
+  // > 0: due at this rate (bodies/s, or kg/s when byMass) from start;
+  // 0: all due at start, retried at each insertion step until end.
+  Scalar rate = 0;
+  bool byMass = false;
+  Scalar every = 0; // s between insertion steps (0: one step)
+  Vec3 velocity = Vec3::Zero();
+  std::uint64_t seed = 1;
+  int attempts = 100;               // random positions tried per body per insertion step
+  Scalar gap = 0;                   // clearance to everything else, m
+  std::size_t first = 0, count = 0; // its bodies: DOWorld::bodies[first, first + count)
+  Scalar totalMass = 0;             // of those bodies, kg
+  std::string model;
   SourceLoc loc;
 };
 
@@ -103,6 +136,7 @@ struct DOWorld {
   std::vector<DOStatus> bodies;
   std::vector<IactModel> interactions;
   std::vector<MeasurementSpec> measurements;
+  std::vector<InsertSpec> inserts;
   // Group names in order of first use by a model.
   std::vector<std::string> groups() const;
   int modelIndex(const std::string& name) const; // -1 if absent

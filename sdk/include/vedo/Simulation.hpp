@@ -9,6 +9,7 @@
 #include "vedo/DiscreteObjectType.hpp"
 #include "vedo/InteractionGroup.hpp"
 #include "vedo/MotionLaw.hpp"
+#include "vedo/SizeDistribution.hpp"
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,23 @@ struct RunCounters {
   std::uint64_t step = 0;
   Scalar dissipated = 0, exchanged = 0;
   std::uint64_t rebuilds = 0, removed = 0;
+};
+
+// One `insert:` rule at run time (Insertion.cpp). Its bodies were made at
+// assembly (sizes, masses, ids firstId, firstId + 1, ...) and wait in
+// Simulation::pendingBodies; they enter in that order. Everything else is
+// derived from the spec, the step and the state, so that a checkpoint needs
+// only `inserted` and `failedSteps` to continue bit for bit.
+struct InsertionState {
+  InsertSpec spec;
+  std::vector<Index> rows;     // rows of pendingBodies, in the order they enter
+  std::vector<Scalar> cumMass; // mass of rows[0..k] (without density_factor), kg
+  BodyId firstId = 0;
+  std::uint64_t firstStep = 0, lastStep = 0, everySteps = 1;
+  std::uint64_t inserted = 0;    // rows[0, inserted) are in
+  std::uint64_t failedSteps = 0; // insertion steps that could not place all that was due
+  std::uint64_t count() const { return rows.size(); }
+  Scalar insertedMass() const { return inserted ? cumMass[inserted - 1] : 0; }
 };
 
 struct StepTimers { // seconds, accumulated
@@ -199,6 +217,32 @@ public:
   const RelaxReport& relaxation() const { return relax_; }
   const BroadPhase& broadPhase() const { return broad_; }
 
+  // Insertion (Insertion.cpp): bodies that enter during the run. The
+  // Assembler fills pendingBodies (complete rows but for the position) and
+  // adds one rule per `insert:` entry. At an insertion step the bodies due by
+  // then are placed at random (seeded by (seed, step, body), so the placement
+  // depends only on the state) where they overlap nothing (bounding spheres
+  // against small bodies, the shapes' surface distance against large ones),
+  // appended, and the neighbour lists rebuilt in the same round. A body that
+  // finds no room waits, with those behind it, for the next insertion step.
+  BodyStore pendingBodies;
+  std::vector<InsertionState> insertions;
+  // `masses`: each body's mass (density x volume, without density_factor).
+  void addInsertion(const InsertSpec& spec, BodyId firstId, std::vector<Index> rows,
+                    const std::vector<Scalar>& masses);
+  // Some rule places bodies at step s.
+  bool insertionDueAt(std::uint64_t s) const;
+  // The row of pendingBodies of a body still waiting to enter, or kNoIndex.
+  Index pendingRow(BodyId id) const;
+  std::size_t pendingCount() const;
+  // Count, mass (without density_factor) and the diameters (twice the
+  // shape's display size) of what rule k has inserted so far.
+  SizeStatistics insertedStatistics(std::size_t k) const;
+  // A restart: the first inserted[k] bodies of rule k are in, failedSteps[k]
+  // as counted; their state is then set by the caller, by id.
+  void restoreInsertions(const std::vector<std::uint64_t>& inserted,
+                         const std::vector<std::uint64_t>& failedSteps);
+
 private:
   enum class Half { First, Second, SecondThenFirst };
   void moveBodies(Half half);
@@ -231,6 +275,10 @@ private:
   void keepContacts(const Contact* rec, std::size_t n, std::uint32_t group,
                     std::vector<ContactSample>& out) const;
   std::size_t removeOutsideZone();
+  std::size_t insertDue(); // at step_; returns the bodies added
+  bool isInsertionStep(const InsertionState& r, std::uint64_t s) const;
+  std::uint64_t dueAt(const InsertionState& r, std::uint64_t s) const;
+  void appendPending(const InsertionState& r, std::uint64_t seq, const Vec3& x);
   // Live contact history of searched group g, sorted by id-pair key.
   GroupHistory collectHistory(std::size_t g) const;
 
