@@ -171,7 +171,7 @@ std::size_t Simulation::insertDue() {
     std::vector<Index> large;
     std::vector<Vec3> cx;
     std::vector<Scalar> cr;
-    Vec3 lo, hi;
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
     regionBox(p, 2 * rmax + p.gap, lo, hi);
     for (std::size_t k = 0; k < bodies.size(); ++k) {
       const Scalar R = bodies.radius[k];

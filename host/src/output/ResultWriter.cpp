@@ -173,13 +173,13 @@ void ResultWriter::writeMeta(const Simulation& sim, const std::string& plugins) 
 }
 
 void ResultWriter::writeStatic(const Simulation& sim) {
-  const BodyStore& b = sim.bodies;
+  const BodyStore& active = sim.bodies;
   mapRows(sim);
   std::vector<std::uint32_t> model(n_), group(n_), shape(n_);
   std::vector<double> radius(n_), diameter(n_), mass(n_);
   // A body still to enter is described by its waiting row.
   const auto source = [&](std::size_t r) -> std::pair<const BodyStore*, Index> {
-    if (rowIndex_[r] != kNoIndex) return {&b, rowIndex_[r]};
+    if (rowIndex_[r] != kNoIndex) return {&active, rowIndex_[r]};
     return {&sim.pendingBodies, sim.pendingRow(ids_[r])};
   };
   for (std::size_t r = 0; r < n_; ++r) {
