@@ -47,11 +47,14 @@ std::size_t outside(const Simulation& s) {
   return n;
 }
 
-// The first kSteps of the 0.3 s run (dt = 2e-5 s). In the full run of the
-// leaky box (vedo-sim run, frames every 0.01 s) kLeakedEarly beads were out
-// by then, of the 1,192 out at the end; the fixed box has none out at any frame.
+// The first kSteps of the 0.3 s run (dt = 2e-5 s). In the full runs (vedo-sim
+// run, one thread, frames every 0.01 s) the leaky box had its first beads out
+// at 0.06 s, 419 at 0.1 s and 1,168 at 0.3 s (the issue counted 1,192 with the
+// shortest-arc turn; the same geometry); the fixed box had none out at any of
+// the 31 frames. The leak runs at ~10 beads per ms from 0.06 s on, so the
+// reduced run sees it well above kLeakedEarly on any thread count.
 constexpr std::uint64_t kSteps = 5000; // 0.1 s
-constexpr std::size_t kLeakedEarly = 1;
+constexpr std::size_t kLeakedEarly = 100;
 
 } // namespace
 
