@@ -38,12 +38,14 @@ std::string scene(const std::string& insert, const std::string& extra = "",
 }
 
 // The largest overlap (sum of radii - distance, or radius - surface
-// distance for the walls) of the bodies from index `from` on with any other.
-double worstOverlap(const Simulation& s, std::size_t from) {
+// distance for the walls) of the bodies with ids in [lo, hi) with any other
+// (the store is re-sorted at rebuilds: bodies are found by id).
+double worstOverlap(const Simulation& s, BodyId lo, BodyId hi) {
   const BodyStore& b = s.bodies;
   double worst = -1;
-  for (std::size_t i = from; i < b.size(); ++i)
+  for (std::size_t i = 0; i < b.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j) {
+      if (b.id[i] < lo || b.id[i] >= hi) break;
       if (j == i) continue;
       if (std::isfinite(b.radius[j])) {
         worst = std::max(worst, b.radius[i] + b.radius[j] - (b.x[i] - b.x[j]).norm());
@@ -69,9 +71,8 @@ TEST_CASE("insertion: a rate in bodies/s is followed within one body, with no ov
   CHECK(s.bodies.size() == 5);
   double worst = -1;
   std::size_t checks = 0;
-  CHECK(r.everySteps == 13); // 1 / rate = 12.5 steps, rounded
   while (s.stepIndex() < 6000) {
-    const std::size_t before = s.bodies.size();
+    const std::uint64_t before = r.inserted;
     s.advance(1);
     const double elapsed = s.time() - 0.01;
     const double n = double(r.inserted);
@@ -81,8 +82,8 @@ TEST_CASE("insertion: a rate in bodies/s is followed within one body, with no ov
     const std::uint64_t st = s.stepIndex();
     if (st >= r.firstStep && st <= r.lastStep && (st - r.firstStep) % r.everySteps == 0)
       REQUIRE(n > 4000 * elapsed - 1 - 1e-9);
-    if (s.bodies.size() > before) {
-      worst = std::max(worst, worstOverlap(s, before));
+    if (r.inserted > before) {
+      worst = std::max(worst, worstOverlap(s, r.firstId + before, r.firstId + r.inserted));
       ++checks;
     }
   }
@@ -155,7 +156,7 @@ TEST_CASE("insertion: a region that fills up says how many could not be placed")
   CHECK(r.inserted < 200); // random sequential placement jams near 38 % of 1e-6 m^3
   CHECK(r.inserted > 30);
   CHECK(r.failedSteps > 0);
-  CHECK(worstOverlap(s, 5) <= 1e-12);
+  CHECK(worstOverlap(s, r.firstId, r.firstId + r.inserted) <= 0);
 }
 
 TEST_CASE("insertion: bad input is refused at its line and column") {

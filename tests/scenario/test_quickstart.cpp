@@ -6,6 +6,7 @@
 // leak, and the wall-gap check warns of it before any step.
 #include "Harness.hpp"
 #include "run/WallGaps.hpp"
+#include "vedo/Error.hpp"
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -80,4 +81,47 @@ TEST_CASE("quickstart: the plates turned the old way leak, and the check says so
   }
   s.advance(kSteps);
   CHECK(outside(s) >= kLeakedEarly);
+}
+
+TEST_CASE("axis: the in-plane turn follows the documented rule; x_axis overrides it") {
+  const auto frame = [](const std::string& placement) {
+    const std::string y =
+        "vedo: 1\nplugins: [spheres, walls]\nsystem: {dt: 1.0e-5, end_time: 1.0e-4}\n"
+        "models:\n  p: {shape: plate, half_length_x: 0.02, half_length_y: 0.03, density: 0, "
+        "behavior: fixed}\n  b: {shape: sphere, radius: 1.0e-3, density: 1000}\n"
+        "objects:\n  - {model: b, position: [0, 0, 0.5]}\n  - {model: p, position: [0, 0, 0], " +
+        placement + "}\n";
+    Assembly a = test::harness().assemble(y);
+    const Simulation& s = *a.simulation;
+    return s.bodies.q[s.indexOf(2)].toRotationMatrix().eval();
+  };
+  // Walls facing x or y: local y (half_length_y) runs up, local z is the axis.
+  for (const char* axis : {"[1, 0, 0]", "[-1, 0, 0]", "[0, 1, 0]", "[0, -1, 0]", "[1, 1, 0]"}) {
+    INFO(axis);
+    const Mat3 r = frame(std::string("axis: ") + axis);
+    CHECK((r.col(1) - Vec3::UnitZ()).norm() < 1e-12);
+    CHECK(r.col(0).z() == Approx(0).margin(1e-12));
+    CHECK(r.determinant() == Approx(1));
+  }
+  // A tilted wall: local y up the slope; horizontal ones: local x = global x.
+  const Mat3 tilt = frame("axis: [-0.8, 0, 0.6]");
+  CHECK((tilt.col(1) - Vec3(0.6, 0, 0.8)).norm() < 1e-12);
+  CHECK((frame("axis: [0, 0, -1]").col(0) - Vec3::UnitX()).norm() < 1e-12);
+  CHECK((frame("axis: [0, 0, 1]") - Mat3::Identity()).norm() < 1e-12);
+  // x_axis: projected on the plane of the plate.
+  const Mat3 x = frame("axis: [1, 0, 0], x_axis: [0.3, 0, -1]");
+  CHECK((x.col(0) - Vec3(0, 0, -1)).norm() < 1e-12);
+  CHECK((x.col(2) - Vec3::UnitX()).norm() < 1e-12);
+  const auto error = [&](const std::string& placement) {
+    try {
+      frame(placement);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error("x_axis: [1, 0, 0]"),
+             Catch::Contains("test.yaml:9:") && Catch::Contains("give 'axis' too"));
+  CHECK_THAT(error("axis: [0, 0, 1], x_axis: [0, 0, 2]"),
+             Catch::Contains("test.yaml:9:") && Catch::Contains("parallel"));
 }
