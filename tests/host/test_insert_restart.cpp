@@ -27,8 +27,12 @@ fs::path tempDir(const std::string& name) {
 }
 
 // Beads (log-normal sizes) poured at 10 000 /s for 0.05 s through a face
-// into a box of planes; frames (checkpoints) every 0.02 s up to 0.06 s.
-void writeScenario(const fs::path& p) {
+// into a box of planes; frames (checkpoints) every 0.02 s up to 0.06 s. With
+// `many`, a 6 cm box whose floor holds 4 704 beads from the start: above the
+// 4 096 bodies from which the steps are split between threads (the fused
+// rounds then stop at each insertion step).
+void writeScenario(const fs::path& p, bool many) {
+  const std::string h = many ? "0.03" : "0.015";
   std::ofstream(p)
       << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
       << "system:\n  dt: 2.0e-5\n  end_time: 0.06\n"
@@ -37,10 +41,13 @@ void writeScenario(const fs::path& p) {
       << "models:\n  bead: {shape: sphere, radius: 1.0e-3, density: 2500, group: beads}\n"
       << "  wall: {shape: plane, behavior: fixed, group: walls}\n"
       << "objects:\n  - {model: wall, position: [0, 0, 0]}\n"
-      << "  - {model: wall, position: [-0.015, 0, 0], axis: [1, 0, 0]}\n"
-      << "  - {model: wall, position: [0.015, 0, 0], axis: [-1, 0, 0]}\n"
-      << "  - {model: wall, position: [0, -0.015, 0], axis: [0, 1, 0]}\n"
-      << "  - {model: wall, position: [0, 0.015, 0], axis: [0, -1, 0]}\n"
+      << "  - {model: wall, position: [-" << h << ", 0, 0], axis: [1, 0, 0]}\n"
+      << "  - {model: wall, position: [" << h << ", 0, 0], axis: [-1, 0, 0]}\n"
+      << "  - {model: wall, position: [0, -" << h << ", 0], axis: [0, 1, 0]}\n"
+      << "  - {model: wall, position: [0, " << h << ", 0], axis: [0, -1, 0]}\n"
+      << (many ? "  - lattice: {model: bead, type: sc, origin: [-0.0277, -0.0277, 0.001], "
+                 "spacing: 2.05e-3, count: [28, 28, 6]}\n"
+               : "")
       << "insert:\n  - {model: bead, face: {centre: [0, 0, 0.03], normal: [0, 0, -1], "
          "half_length_x: 0.013, half_length_y: 0.013}, rate: 10000, start: 0.005, end: 0.055, "
          "velocity: [0, 0, -0.8], distribution: {type: log-normal, median: 1.2e-3, sigma: 0.2, "
@@ -76,9 +83,9 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return true;
 }
 
-void checkSplit(const std::string& name, int threads) {
+void checkSplit(const std::string& name, int threads, bool many) {
   const fs::path dir = tempDir(name);
-  writeScenario(dir / "fill.yaml");
+  writeScenario(dir / "fill.yaml", many);
   REQUIRE(run("fill.yaml", dir, threads) == 0);
   // Frame 1 is t = 0.02 s, in the middle of the insertion (0.005 - 0.055 s).
   REQUIRE(run("--restart fill.h5 --restart-frame 1", dir, threads) == 0);
@@ -102,9 +109,9 @@ void checkSplit(const std::string& name, int threads) {
 } // namespace
 
 TEST_CASE("insertion restart: split in the middle of an insertion, bit-identical", "[restart]") {
-  checkSplit("one", 1);
+  checkSplit("one", 1, false);
 }
 
-TEST_CASE("insertion restart: the same on 2 threads", "[restart]") {
-  checkSplit("two", 2);
+TEST_CASE("insertion restart: the same on 2 threads, 5 209 bodies (split stepping)", "[restart]") {
+  checkSplit("two", 2, true);
 }
