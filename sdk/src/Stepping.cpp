@@ -82,8 +82,9 @@ void Simulation::initialize() {
   const int nt = threads();
   scratch_.clear();
   for (int k = 0; k < nt; ++k) scratch_.push_back(std::make_unique<ThreadScratch>());
-  broad_.classify(bodies);
+  broad_.classify(bodies, &pendingBodies);
   rebuildIdMap();
+  insertDue(); // the rules that start at t = 0
   refreshNeighbours(true);
   computeImpacts();
 }
@@ -685,7 +686,10 @@ void Simulation::round(bool fusedStart) {
   t_ = Scalar(step_ + 1) * dt_;
   ++step_;
   bodySteps_ += bodies.size(); // those moved, before the zone removes any
-  refreshNeighbours(canonical, canonical);
+  // New bodies enter at the drifted positions of the others, before the
+  // impacts of this step are computed for all.
+  const bool added = !insertions.empty() && insertDue() > 0;
+  refreshNeighbours(canonical || added, canonical);
   computeImpacts();
   checkOverlap(true);
 }
@@ -697,7 +701,7 @@ void Simulation::advance(std::uint64_t n) {
   std::uint64_t done = 0;
   while (done < n) {
     if (done > 0 && stopRequested()) break; // an interrupt: end after the step taken
-    if (part_->nt == 1 || isCheckpointStep()) {
+    if (part_->nt == 1 || isCheckpointStep() || insertionDueAt(step_ + 1)) {
       round(fused);
       ++done;
     } else {
@@ -744,6 +748,8 @@ std::uint64_t Simulation::fusedRounds(std::uint64_t maxRounds, bool fusedStart) 
       // Leaving a checkpointed state needs the canonical rebuild: not here.
       // An interrupt ends the region here too, with the last round complete.
       if (r > 0 && (interrupt || (checkpointing_ && isOutputStepAt(s)))) break;
+      // So does an insertion step (round() places the bodies).
+      if (r > 0 && !insertions.empty() && insertionDueAt(s + 1)) break;
       const Half half = (r > 0 || fusedStart) ? Half::SecondThenFirst : Half::First;
       auto tm = StepClock::now();
       // Inner bodies: their impacts are complete and nobody else reads them.

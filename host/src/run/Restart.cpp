@@ -192,13 +192,31 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
   }
 
   BodyStore& b = sim.bodies;
-  const hsize_t n = b.size();
+  // Every body the scenario makes: those in now and those an insertion has
+  // still to place (the file holds rows for all of them).
+  const hsize_t n = b.size() + sim.pendingCount();
   h5::Group st = group(path, f, "", "static");
   const h5::Dataset idSet = need(path, st, "/static", "id", Kind::Unsigned, {}, 0);
   if (idSet.dims()[0] != n)
     bad(path, std::to_string(idSet.dims()[0]) + " bodies in the file (/static/id), " +
                   std::to_string(n) + " made by its scenario now");
   const auto ids = readRows<std::uint64_t>(path, idSet, "/static/id", 0, n);
+  // Insertion: the bodies each rule had placed by this frame enter first
+  // (their state is read below with the others').
+  const std::size_t rules = sim.insertions.size();
+  if (rules > 0 || cp.exists("inserted")) {
+    if (!cp.exists("inserted"))
+      bad(path, "its scenario inserts bodies but the file records no insertion state");
+    const auto row = readRows<std::uint64_t>(
+        path, need(path, cp, "/checkpoint", "inserted", Kind::Unsigned, {2 * rules}, at + 1),
+        "/checkpoint/inserted", at, 1);
+    try {
+      sim.restoreInsertions({row.begin(), row.begin() + std::ptrdiff_t(rules)},
+                            {row.begin() + std::ptrdiff_t(rules), row.end()});
+    } catch (const Error& e) {
+      bad(path, e.what());
+    }
+  }
   h5::Group fr = group(path, f, "", "frames");
   const auto rows = [&](const h5::Location& g, const std::string& where, const std::string& name,
                         hsize_t width) {
@@ -212,9 +230,9 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
   const auto force = rows(cp, "/checkpoint", "force", 3);
   const auto torque = rows(cp, "/checkpoint", "torque", 3);
   const auto x0 = rows(cp, "/checkpoint", "reference_position", 3);
-  const auto counters = readRows<double>(
-      path, need(path, cp, "/checkpoint", "counters", Kind::Real, {6}, at + 1),
-      "/checkpoint/counters", at, 1);
+  const auto counters =
+      readRows<double>(path, need(path, cp, "/checkpoint", "counters", Kind::Real, {6}, at + 1),
+                       "/checkpoint/counters", at, 1);
 
   std::vector<BodyId> removed;
   std::unordered_set<std::uint64_t> seen;
@@ -224,8 +242,9 @@ std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long l
                              " of frame " + std::to_string(at) + ")";
     if (!seen.insert(ids[r]).second)
       bad(path, "/static/id: body id " + std::to_string(ids[r]) + " appears more than once");
-    const Index k =
-        ids[r] <= std::numeric_limits<BodyId>::max() ? sim.indexOf(BodyId(ids[r])) : kNoIndex;
+    const bool fits = ids[r] <= std::numeric_limits<BodyId>::max();
+    const Index k = fits ? sim.indexOf(BodyId(ids[r])) : kNoIndex;
+    if (k == kNoIndex && fits && sim.pendingRow(BodyId(ids[r])) != kNoIndex) continue; // not in yet
     if (k == kNoIndex || k >= b.size() || b.id[k] != ids[r])
       bad(path, "body id " + std::to_string(ids[r]) + " is not made by its scenario now");
     // A body removed by the zone of interest before this frame is NaN in

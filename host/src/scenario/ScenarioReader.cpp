@@ -13,7 +13,7 @@ using namespace scenario;
 namespace {
 
 const std::vector<std::string> kTopKeys{"vedo",    "plugins",      "system",      "models",
-                                        "objects", "interactions", "measurements"};
+                                        "objects", "interactions", "measurements", "insert"};
 
 // A scenario is a text file someone wrote: a device (/dev/zero) or a file
 // of gigabytes would be read without end, so both are refused up front.
@@ -106,6 +106,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
   if (bodyCap > 0) world.system.maxBodies = std::min(world.system.maxBodies, bodyCap);
   readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
   readObjects(c, top.require("objects", "a list of bodies and generators"));
+  if (const Entry* i = top.find("insert")) readInserts(c, *i);
   if (const Entry* i = top.find("interactions")) readInteractions(c, *i);
   if (const Entry* m = top.find("measurements")) readMeasurements(c, *m);
   return world;
