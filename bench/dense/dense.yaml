@@ -23,4 +23,4 @@ objects:
 interactions:
   - between: [grains, grains]
     solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, restitution: 0.5, friction: 0.5}
+    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, restitution: 0.5, friction: 0.5, tangential: liggghts}

@@ -25,7 +25,7 @@ objects:
 interactions:
   - between: [grains, grains]
     solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
+    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5, tangential: liggghts}
   - between: [grains, walls]
     solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
+    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5, tangential: liggghts}

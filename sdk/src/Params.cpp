@@ -86,6 +86,7 @@ ParamSpec textParam(std::string name, std::string def, std::vector<std::string> 
 Params Params::validate(const ParamSpecs& specs, const RawParams& raw, const SourceLoc& where,
                         const std::string& owner) {
   Params p;
+  p.where_ = where;
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
   for (const auto& [name, value] : raw) {

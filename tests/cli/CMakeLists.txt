@@ -1,5 +1,5 @@
 # vedo-sim's command line, run as a child process: messages and exit codes.
-add_executable(test-cli test_cli.cpp)
+add_executable(test-cli test_cli.cpp test_stability.cpp)
 target_link_libraries(test-cli PRIVATE HDF5::HDF5 vedo-catch-main)
 target_compile_options(test-cli PRIVATE ${VEDO_WARNINGS})
 target_compile_definitions(test-cli PRIVATE VEDO_SIM="$<TARGET_FILE:vedo-sim>")

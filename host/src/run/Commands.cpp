@@ -4,6 +4,7 @@
 #include "plugins/PluginLoader.hpp"
 #include "run/Progress.hpp"
 #include "run/Restart.hpp"
+#include "run/TimeStepCheck.hpp"
 #include "scenario/ScenarioReader.hpp"
 
 #include "vedo/Assembler.hpp"
@@ -163,6 +164,18 @@ int runCommand(const Options& o) {
                    e.what(), obs.lastFrameTime, out.c_str());
     else
       std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
+    // Which estimate, if any, the run exceeds: the step or the overlap.
+    const StabilityReport report = stabilityReport(sim, world);
+    if (report.anyExceeded())
+      printStabilityReport(report, stderr);
+    else if (!report.steps.empty())
+      std::fprintf(stderr,
+                   "vedo-sim: dt = %g s is within every law's critical time step "
+                   "estimate and the expected overlaps are within max_overlap_ratio "
+                   "(vedo-sim check lists them); look for impacts faster than the "
+                   "expected 2 (max |v0| + sqrt(2 g H)), initial overlaps or "
+                   "stiffness\n",
+                   double(sim.dt()));
     code = kExitFault;
   }
   std::signal(SIGINT, prevInt);
@@ -219,6 +232,9 @@ int checkCommand(const Options& o) {
   std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n",
               o.scenario.c_str(), world.models.size(), world.bodies.size(),
               world.interactions.size(), loader.describe().c_str());
+  // The critical time steps need the bodies' masses: assemble (no run).
+  Assembly a = assemble(world, reg);
+  printStabilityReport(stabilityReport(*a.simulation, world), stdout);
   return kExitOk;
 }
 

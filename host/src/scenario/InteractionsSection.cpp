@@ -88,6 +88,7 @@ IactModel readInteraction(const Context& c, const Entry& item) {
   }
   im.bonds.loc = item.loc;
   if (const Entry* b = m.find("bonds")) im.bonds = readBonds(c, *b);
+  applyMaterials(c, im, between.loc);
   return im;
 }
 

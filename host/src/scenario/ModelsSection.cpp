@@ -7,8 +7,8 @@ namespace vedo::host::scenario {
 
 namespace {
 
-const std::vector<std::string> kModelKeys{"shape", "density", "density_factor", "behavior",
-                                          "group"};
+const std::vector<std::string> kModelKeys{"shape",    "density", "density_factor",
+                                          "behavior", "group",   "material"};
 
 void readBehavior(Context& c, DOModel& model, const Entry& e) {
   // The law's entry is used inside the MapView's scope (it lives there), and
@@ -46,6 +46,22 @@ DOModel readModel(Context& c, const Entry& e) {
   model.shapeParams = rawParams(m, kModelKeys);
 
   model.densityLoc = model.loc;
+  const Material* material = nullptr;
+  if (const Entry* mat = m.find("material")) {
+    const std::string name = text(*mat, "a material name");
+    material = c.materials.find(name);
+    if (!material)
+      fail(mat->loc, "unknown material '" + name +
+                         "' (materials are those of the materials: "
+                         "section); " +
+                         suggest(name, c.materials.names()));
+    c.modelMaterial[model.name] = name;
+    // The material's density, unless the model gives its own.
+    if (material->density) {
+      model.density = *material->density;
+      model.densityLoc = material->densityLoc;
+    }
+  }
   if (const Entry* d = m.find("density")) {
     model.density = nonNegative(*d, "kg/m^3");
     model.densityLoc = d->loc;
@@ -65,9 +81,9 @@ DOModel readModel(Context& c, const Entry& e) {
   }
   // Massless shapes (unbounded walls) may omit it; anything else would
   // silently get zero mass.
-  if (!m.find("density") && c.shapes.of(model).finite)
-    fail(model.loc, e.path + ": missing required key 'density' (kg/m^3, >= 0); only shapes "
-                             "without finite mass may omit it");
+  if (!m.find("density") && !(material && material->density) && c.shapes.of(model).finite)
+    fail(model.loc, e.path + ": missing required key 'density' (kg/m^3, >= 0), in the model or "
+                             "its material; only shapes without finite mass may omit it");
   return model;
 }
 

@@ -11,8 +11,8 @@ using namespace scenario;
 
 namespace {
 
-const std::vector<std::string> kTopKeys{"vedo",    "plugins",      "system",      "models",
-                                        "objects", "interactions", "measurements"};
+const std::vector<std::string> kTopKeys{"vedo",   "plugins", "system",       "materials",
+                                        "models", "objects", "interactions", "measurements"};
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -78,7 +78,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
   DOWorld world;
   world.file = nameForMessages;
   world.text = text;
-  Context c{registry, nameForMessages, baseDir, world, ModelShapes(registry)};
+  Context c{registry, nameForMessages, baseDir, world, ModelShapes(registry), {}, {}};
 
   const Entry& version = top.require("vedo", "the scenario format version: 1");
   if (integer(version, 0, 1000000) != 1)
@@ -86,6 +86,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
                           " is not supported; this build reads version 1");
   if (const Entry* p = top.find("plugins")) world.plugins = readPlugins(*p);
   readSystem(c, top.require("system", "dt, end_time, ..."));
+  if (const Entry* m = top.find("materials")) readMaterials(c, *m);
   readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
   readObjects(c, top.require("objects", "a list of bodies and generators"));
   if (const Entry* i = top.find("interactions")) readInteractions(c, *i);

@@ -4,6 +4,7 @@
 // (later sections refer to names the earlier ones define).
 #pragma once
 
+#include "scenario/Materials.hpp"
 #include "scenario/ModelShapes.hpp"
 #include "scenario/YamlInput.hpp"
 #include "vedo/DOWorld.hpp"
@@ -18,13 +19,18 @@ struct Context {
   std::string baseDir; // data files are relative to it
   DOWorld& world;
   ModelShapes shapes;
+  Materials materials;
+  std::map<std::string, std::string> modelMaterial; // model name -> its `material:`
 };
 
 std::vector<std::string> readPlugins(const Entry& plugins);
 void readSystem(Context& c, const Entry& system);
+void readMaterials(Context& c, const Entry& materials);
 void readModels(Context& c, const Entry& models);
 void readObjects(Context& c, const Entry& objects);
 void readInteractions(Context& c, const Entry& interactions);
+// Adds the law parameters the groups' materials give and `im` does not.
+void applyMaterials(const Context& c, IactModel& im, const SourceLoc& betweenLoc);
 void readMeasurements(Context& c, const Entry& measurements);
 
 } // namespace vedo::host::scenario

@@ -6,7 +6,9 @@
 // Per contact, with overlap delta (> 0 touching, < 0 gap):
 //   not bound, delta <= 0:  no force (binding needs a touch first);
 //   delta > 0:              bound; F_n = k_n delta - gamma_n v_n - F_b,
-//                           tangential spring + dashpot capped at mu |k_n delta - gamma_n v_n|;
+//                           tangential spring + dashpot capped at mu max(k_n delta - gamma_n v_n,
+//                           0) (vedo/law/TangentialSpring.hpp; `tangential: liggghts` for the old
+//                           cap);
 //   bound, 0 < gap < d_c:   F_n = -F_b (tension of exactly F_b, no tangential force);
 //   bound, gap >= d_c:      released, no force; a new touch binds again.
 // maxGap() = d_c keeps bound pairs that open slightly in the solver's hands;
@@ -22,6 +24,7 @@
 
 #include "vedo/ImpactSolver.hpp"
 #include "vedo/Params.hpp"
+#include "vedo/law/LinearSpringDashpot.hpp"
 
 namespace vedo::concrete {
 
@@ -37,14 +40,18 @@ public:
   void solve(const InteractionContext& ctx, Contact* contacts, std::size_t n, Scalar* state,
              SolveTotals& totals) const override;
 
-  Scalar normalDampingRatio() const { return zetaN_; }
-  Scalar tangentialStiffness() const { return kt_; }
+  Scalar normalDampingRatio() const { return sd_.zetaN; }
+  Scalar tangentialStiffness() const { return sd_.kt; }
   Scalar bindingForce() const { return fb_; }
   Scalar captureDistance() const { return capture_; }
 
 private:
-  Scalar kn_, kt_, zetaN_, zetaT_, mu_, fb_, capture_;
-  Scalar cn_, ct_; // 2 zeta sqrt(k): the dashpot coefficient is c * sqrt(reduced mass)
+  template <law::TangentialRule R>
+  void run(const InteractionContext& ctx, Contact* contacts, std::size_t n, Scalar* state,
+           SolveTotals& totals) const;
+
+  law::LinearSpringDashpot sd_;
+  Scalar fb_, capture_;
 };
 
 } // namespace vedo::concrete

@@ -1,61 +1,62 @@
 #include "SpringDashpotFriction.hpp"
 #include "LawMath.hpp"
-#include "vedo/LinearDamping.hpp"
+#include "vedo/law/EnergyTally.hpp"
+#include "vedo/law/History.hpp"
+#include "vedo/law/TimeStep.hpp"
 
 namespace vedo::laws {
 
+using law::TangentialRule;
+
 ParamSpecs SpringDashpotFriction::specs() {
-  return {
-      exclusiveMin(requiredScalar("kn", "N/m", 0, kInf, "normal spring stiffness")),
-      exclusiveMin(scalarParam("restitution", "-", 1.0, 0, 1,
-                               "normal restitution e; sets the normal damping (give this or "
-                               "damping_ratio)")),
-      scalarParam("damping_ratio", "-", 0.0, 0, kInf,
-                  "normal damping ratio zeta (give this or restitution)"),
-      textParam("damping_mass", "reduced", {"reduced", "mean"},
-                "mass in the critical damping: reduced m* (e exact) or the mean of the two "
-                "masses (original VEDO; a wall counts as the body's mass)"),
-      scalarParam("kt", "N/m", 0.0, 0, kInf, "tangential spring stiffness; 0 = 2/7 kn"),
-      scalarParam("tangential_damping_ratio", "-", 0.0, 0, kInf,
-                  "tangential damping ratio; if not given, equal to the normal one"),
-      scalarParam("friction", "-", 0.0, 0, kInf, "Coulomb friction coefficient mu"),
-      textParam("no_tension", "false", {"true", "false"},
-                "clamp the normal force at zero; off by default because clamping shortens "
-                "the contact and raises the restitution above e"),
-  };
+  ParamSpecs s = law::LinearSpringDashpot::specs();
+  for (const ParamSpec& r : law::RollingResistance::specs()) s.push_back(r);
+  for (const ParamSpec& r : law::Cohesion::specs()) s.push_back(r);
+  s.push_back(textParam("damping_mass", "reduced", {"reduced", "mean"},
+                        "mass in the critical damping: reduced m* (e exact) or the mean of the "
+                        "two masses (original VEDO; a wall counts as the body's mass)"));
+  s.push_back(textParam("no_tension", "false", {"true", "false"},
+                        "clamp the normal force at zero; off by default because clamping "
+                        "shortens the contact and raises the restitution above e"));
+  return s;
 }
 
 SpringDashpotFriction::SpringDashpotFriction(const Params& p)
-    : kn_(p.scalar("kn")), kt_(p.scalar("kt")), zetaN_(0), zetaT_(0), mu_(p.scalar("friction")),
-      cn_(0), ct_(0), meanMass_(p.text("damping_mass") == "mean"),
-      noTension_(p.text("no_tension") == "true") {
-  const DampingRatios z = dampingRatios(p);
-  zetaN_ = z.normal;
-  zetaT_ = z.tangential;
-  if (kt_ == 0) kt_ = 2.0 / 7.0 * kn_;
-  cn_ = 2 * zetaN_ * std::sqrt(kn_);
-  ct_ = 2 * zetaT_ * std::sqrt(kt_);
+    : sd_(p), rolling_(p), cohesion_(p), meanMass_(p.text("damping_mass") == "mean"),
+      noTension_(p.text("no_tension") == "true") {}
+
+std::vector<TimeStepEstimate>
+SpringDashpotFriction::criticalTimeSteps(const TimeStepBasis& b) const {
+  if (!(b.mass > 0)) return {};
+  return {law::contactEstimate("linear contact time",
+                               law::linearContactTime(0.5 * b.mass, sd_.kn, sd_.zetaN))};
 }
 
-void SpringDashpotFriction::solve(const InteractionContext& ctx, Contact* contacts, std::size_t n,
-                                  Scalar* state, SolveTotals& totals) const {
+template <TangentialRule R>
+void SpringDashpotFriction::run(const InteractionContext& ctx, Contact* contacts, std::size_t n,
+                                Scalar* state, SolveTotals& totals) const {
   const BodyStore& b = *ctx.bodies;
   const Vec3* v = b.v.data();
   const Vec3* w = b.w.data();
   const Scalar* invMass = b.invMass.data();
   const Scalar* mass = b.mass.data();
   const Scalar dt = ctx.dt;
-  Scalar energy = 0, dissipated = 0;
-  std::uint64_t active = 0;
+  law::EnergyTally tally;
 
   for (std::size_t k = 0; k < n; ++k) {
     Contact& c = contacts[k];
-    Eigen::Map<Vec3> xi(state + std::size_t(c.slot) * 3);
+    law::History h(state, c, stateSize());
     c.couple.setZero();
     const Scalar delta = c.overlap;
     if (!(delta > 0)) {
       c.force.setZero();
-      xi.setZero();
+      h.clear();
+      // A liquid bridge across the gap.
+      if (const Scalar fc = cohesion_.force(delta, c.radius); fc > 0) {
+        c.force = -fc * c.n;
+        tally.dissipated += fc * contactVelocity(v, w, c).dot(c.n) * dt;
+        ++tally.active;
+      }
       continue;
     }
     const Scalar imi = invMass[c.i], imj = invMass[c.j];
@@ -69,41 +70,37 @@ void SpringDashpotFriction::solve(const InteractionContext& ctx, Contact* contac
     else
       m = 0.5 * (mass[c.i] + mass[c.j]);
     const Scalar sqm = std::sqrt(m);
-    const Scalar gn = cn_ * sqm, gt = ct_ * sqm;
+    const Scalar gn = sd_.cn * sqm, gt = sd_.ct * sqm;
 
     const Vec3 vc = contactVelocity(v, w, c);
     const Scalar vn = vc.dot(c.n);
     const Vec3 vt = vc - vn * c.n;
 
-    const Scalar fel = kn_ * delta;
+    const Scalar fel = sd_.kn * delta;
     Scalar fn = fel - gn * vn;
     if (noTension_ && fn < 0) fn = 0;
-    dissipated -= (fn - fel) * vn * dt;
+    tally.dissipated -= (fn - fel) * vn * dt;
 
-    // Incremental elastic displacement, kept in the current tangent plane.
-    xi += vt * dt;
-    xi -= xi.dot(c.n) * c.n;
-    Vec3 ft = -kt_ * xi - gt * vt;
-    const Scalar cap = mu_ * std::abs(fn);
-    const Scalar ft2 = ft.squaredNorm();
-    if (ft2 > cap * cap) {
-      // Sliding: the total tangential force sits on the cone and the spring
-      // holds exactly that force; the rest of the displacement is slip.
-      ft *= cap / std::sqrt(ft2);
-      const Vec3 xiNew = ft * (-1 / kt_);
-      dissipated += cap * (xi - xiNew).norm();
-      xi = xiNew;
-    } else {
-      dissipated += gt * vt.squaredNorm() * dt;
-    }
-
-    c.force = fn * c.n + ft;
-    energy += 0.5 * kn_ * delta * delta + 0.5 * kt_ * xi.squaredNorm();
-    if (c.force.squaredNorm() != 0) ++active;
+    const Vec3 ft = law::tangentialForce<R>(h.vec3(0), c.n, vt, sd_.kt, gt,
+                                            sd_.mu * law::capNormal<R>(fn), dt, tally.dissipated);
+    // Cohesion pulls after the friction cap is set by the contact force.
+    const Scalar fc = cohesion_.force(delta, c.radius);
+    tally.dissipated += fc * vn * dt;
+    c.force = (fn - fc) * c.n + ft;
+    if (rolling_.on())
+      rolling_.apply(c, w, invMass, fn, sd_.kn, dt, h.data() + 3, tally.elastic, tally.dissipated);
+    tally.elastic += 0.5 * sd_.kn * delta * delta + 0.5 * sd_.kt * h.vec3(0).squaredNorm();
+    if (c.force.squaredNorm() != 0) ++tally.active;
   }
-  totals.elasticEnergy += energy;
-  totals.dissipated += dissipated;
-  totals.active += active;
+  tally.addTo(totals);
+}
+
+void SpringDashpotFriction::solve(const InteractionContext& ctx, Contact* contacts, std::size_t n,
+                                  Scalar* state, SolveTotals& totals) const {
+  if (sd_.rule == TangentialRule::Exact)
+    run<TangentialRule::Exact>(ctx, contacts, n, state, totals);
+  else
+    run<TangentialRule::Liggghts>(ctx, contacts, n, state, totals);
 }
 
 } // namespace vedo::laws

@@ -9,11 +9,13 @@ using vedo::laws::HertzMindlin;
 
 namespace {
 
+// CASE.md's law is LIGGGHTS' tangential rule (the default is exact Coulomb).
 HertzMindlin caseLaw(double e = 0.5, double mu = 0.5) {
   return make<HertzMindlin>({{"youngs_modulus", num(kE)},
                              {"poisson_ratio", num(kNu)},
                              {"restitution", num(e)},
-                             {"friction", num(mu)}});
+                             {"friction", num(mu)},
+                             {"tangential", text("liggghts")}});
 }
 
 double rel(double a, double b) {

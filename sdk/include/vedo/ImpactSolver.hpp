@@ -6,8 +6,25 @@
 #include "vedo/Contact.hpp"
 #include "vedo/InteractionContext.hpp"
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace vedo {
+
+// What a law's time-step estimate rests on: the lightest (smallest) body
+// of its group pair and the largest impact speed expected.
+struct TimeStepBasis {
+  Scalar mass = 0;   // kg, of the lightest finite body (0: none)
+  Scalar radius = 0; // m, of the smallest body
+  Scalar speed = 0;  // m/s, largest expected relative impact speed
+};
+// One critical time of a law and the fraction of it a step may take.
+struct TimeStepEstimate {
+  std::string what; // "Rayleigh time", "Hertz contact time at 1.2 m/s"
+  Scalar time = 0;  // s
+  Scalar safeFraction = 0;
+  std::string why; // the reason for the fraction, for the message
+};
 
 class ImpactSolver {
 public:
@@ -28,6 +45,12 @@ public:
                      SolveTotals& totals) const = 0;
   // Whether a bond (or sticky contact) has ended and may be dropped.
   virtual bool broken(const Scalar* /*state*/) const { return false; }
+  // Critical times of the mechanism (for `vedo-sim check`); none by default.
+  virtual std::vector<TimeStepEstimate> criticalTimeSteps(const TimeStepBasis&) const { return {}; }
+  // Peak overlap of two of the lightest bodies meeting at the basis' speed
+  // (0: not estimated): a law too soft for the speeds fails by overlap
+  // whatever the step.
+  virtual Scalar peakOverlap(const TimeStepBasis&) const { return 0; }
 };
 
 } // namespace vedo

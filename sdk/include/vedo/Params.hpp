@@ -76,8 +76,11 @@ public:
   const std::string& text(const std::string& name) const;
   bool given(const std::string& name) const; // set explicitly in the scenario
   SourceLoc loc(const std::string& name) const;
+  // The parameter block itself (for a message about a missing combination).
+  const SourceLoc& where() const { return where_; }
 
 private:
+  SourceLoc where_;
   std::map<std::string, double> scalars_;
   std::map<std::string, Vec3> vectors_;
   std::map<std::string, std::string> texts_;
