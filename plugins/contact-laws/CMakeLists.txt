@@ -6,5 +6,6 @@ vedo_add_plugin(contact-laws ENTRY src/Plugin.cpp
     src/SpringDashpotFriction.cpp
     src/HertzMindlin.cpp
     src/OneWaySpring.cpp
-    src/TwoWaySpring.cpp)
+    src/TwoWaySpring.cpp
+    src/ParallelBond.cpp)
 vedo_plugin_tests(contact-laws)

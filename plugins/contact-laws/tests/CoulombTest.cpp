@@ -114,7 +114,8 @@ TEST_CASE("coulomb: two identical spheres, same spin vector (surfaces slide oppo
 TEST_CASE("coulomb: the liggghts rule exceeds the bound (the issue's finding)") {
   // The dashpot is added uncapped while the spring alone sticks: far above
   // mu F_n at the first and last steps of the contact.
-  MiniWorld w(hertz("liggghts", "false"), 1e-6);
+  const HertzMindlin law = hertz("liggghts", "false");
+  MiniWorld w(law, 1e-6);
   const Index s = w.addSphere(Vec3(0, 0, kR + 1e-7), Vec3(0, 0, -kVn));
   w.b.w[s] = Vec3(0, kW0, 0);
   w.addFloor();
@@ -122,11 +123,10 @@ TEST_CASE("coulomb: the liggghts rule exceeds the bound (the issue's finding)") 
   CHECK(runImpact(w) > 2);
 }
 
-TEST_CASE("coulomb: sliding rescales the spring so that spring plus dashpot give the cap") {
+TEST_CASE("coulomb: sliding rescales the spring to hold the capped force") {
   const double kt = 300, dt = 1e-6, delta = 1e-5;
   const auto law = make<SpringDashpotFriction>(
       {{"kn", num(1000.0)}, {"kt", num(kt)}, {"damping_ratio", num(0.2)}, {"friction", num(kMu)}});
-  const double m = sphereMass(), gt = 2 * 0.2 * std::sqrt(m * kt);
   MiniWorld w(law, dt);
   w.addSphere(Vec3(0, 0, kR - delta), Vec3(0.01, 0, -0.02));
   w.addFloor();
@@ -139,6 +139,6 @@ TEST_CASE("coulomb: sliding rescales the spring so that spring plus dashpot give
   const Vec3 ft(c.force.x(), c.force.y(), 0);
   const Vec3 xi(w.state[0], w.state[1], w.state[2]);
   CHECK(rel(ft.norm(), kMu * fn) < 1e-12);
-  CHECK((-kt * xi - gt * Vec3(0.01, 0, 0) - ft).norm() < 1e-12 * ft.norm());
+  CHECK((-kt * xi - ft).norm() < 1e-12 * ft.norm());
   CHECK(tot.dissipated > 0);
 }

@@ -1,12 +1,12 @@
 #include "Registration.hpp"
 #include <catch2/catch.hpp>
 
-TEST_CASE("contact-laws: registers the four mechanisms with documented parameters") {
+TEST_CASE("contact-laws: registers the five mechanisms with documented parameters") {
   vedo::Registry reg;
   vedo::Registrar r(reg, "contact-laws");
   vedo::laws::registerContactLaws(r);
-  for (const char* name :
-       {"spring-dashpot-friction", "hertz-mindlin", "one-way-spring", "two-way-spring"}) {
+  for (const char* name : {"spring-dashpot-friction", "hertz-mindlin", "one-way-spring",
+                           "two-way-spring", "parallel-bond"}) {
     INFO(name);
     const auto* f = reg.solvers.find(name);
     REQUIRE(f != nullptr);
@@ -19,7 +19,7 @@ TEST_CASE("contact-laws: registers the four mechanisms with documented parameter
       CHECK_FALSE(p.description.empty());
     }
   }
-  CHECK(reg.solvers.names().size() == 4);
+  CHECK(reg.solvers.names().size() == 5);
   // The factory builds a working solver from validated parameters.
   const auto* hm = reg.solvers.find("hertz-mindlin");
   vedo::RawParams raw;

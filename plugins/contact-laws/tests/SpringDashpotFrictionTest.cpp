@@ -184,7 +184,7 @@ TEST_CASE("spring-dashpot-friction: single-step forces, cap and energy") {
     CHECK(rel(tot.dissipated, (gn * 0.02 * 0.02 + gt * 0.01 * 0.01) * dt) < 1e-12);
     CHECK(tot.active == 1);
   }
-  SECTION("sliding: |F_t| = mu F_n and spring plus dashpot match the capped force") {
+  SECTION("sliding: |F_t| = mu F_n and kt xi matches the capped force") {
     w.state = {-1e-4, 2e-5, 0};
     vedo::Contact c = w.geometry(0);
     vedo::SolveTotals tot;
@@ -192,8 +192,7 @@ TEST_CASE("spring-dashpot-friction: single-step forces, cap and energy") {
     const double fn = c.force.z();
     const Vec3 ft(c.force.x(), c.force.y(), 0);
     CHECK(rel(ft.norm(), mu * fn) < 1e-12);
-    CHECK((kt * Vec3(w.state[0], w.state[1], w.state[2]) + gt * Vec3(0.01, 0, 0) + ft).norm() <
-          1e-12 * ft.norm());
+    CHECK((kt * Vec3(w.state[0], w.state[1], w.state[2]) + ft).norm() < 1e-12 * ft.norm());
     CHECK(ft.x() > 0); // the stretched spring pulls back towards +x
   }
   SECTION("separated: nothing, history cleared") {

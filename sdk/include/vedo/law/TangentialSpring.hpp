@@ -3,10 +3,15 @@
 //
 // Exact (default): the trial force F = -k_t xi - gamma_t v_t (spring plus
 //   dashpot) is capped at mu max(F_n, 0); when it slides, the force is put on
-//   the cone and the spring is rescaled so that spring plus dashpot give that
-//   force, xi = -(F + gamma_t v_t) / k_t (as LAMMPS granular
-//   `tangential linear_history`). So |F_t| <= mu max(F_n, 0) at every step and
-//   the history is the one that produces the applied force.
+//   the cone and the spring is rescaled to hold the applied force,
+//   xi = -F / k_t (Cundall & Strack; the paper's ISwSDF). So
+//   |F_t| <= mu max(F_n, 0) at every step and the history is that of the
+//   force applied. Not LAMMPS' xi = -(F + gamma_t v_t) / k_t: with k_t and
+//   gamma_t changing with the overlap at different rates (delta^1/2 and
+//   delta^1/4 in Hertz), the stored -gamma_t v_t / k_t, large against the cap
+//   at the start of an impact, turns the next trial force along the slip:
+//   for a spinning sphere the friction impulse then falls 8 % short of
+//   mu P_n (tests/CoulombTest.cpp would fail).
 // Liggghts: LIGGGHTS 3.8 `tangential history`: sliding is tested on the
 //   spring alone against mu |F_n|, the spring is scaled onto the cone and the
 //   dashpot is dropped while sliding, added uncapped while sticking. Then
@@ -67,12 +72,11 @@ inline TangentialOut coulombSpring(Scalar& xx, Scalar& xy, Scalar& xz, Scalar tx
     const Scalar s = o.slide ? cap / std::sqrt(p2) : Scalar(1);
     o.fx = s * px, o.fy = s * py, o.fz = s * pz;
     const Scalar invKt = 1 / kt;
-    const Scalar nx = -(o.fx + gt * tx) * invKt, ny = -(o.fy + gt * ty) * invKt,
-                 nz = -(o.fz + gt * tz) * invKt;
+    const Scalar nx = -o.fx * invKt, ny = -o.fy * invKt, nz = -o.fz * invKt;
     // Sliding: the work the force does on the contact, less the spring's
-    // gain, k_t xi.t dt of the trial increment (the same first-order step as
-    // the sticking tally, so both agree at the onset of sliding) plus
-    // 1/2 k_t (|xi_new|^2 - |xi_trial|^2) of the rescaling.
+    // gain: k_t xi.t dt of the trial increment (the same first-order step as
+    // the sticking tally) plus 1/2 k_t (|xi_new|^2 - |xi_trial|^2) of the
+    // rescaling.
     const Scalar xt = xx * tx + xy * ty + xz * tz;
     const Scalar slip = -(o.fx * tx + o.fy * ty + o.fz * tz) * dt - kt * xt * dt +
                         0.5 * kt * (xx * xx + xy * xy + xz * xz - nx * nx - ny * ny - nz * nz);
