@@ -28,7 +28,9 @@ fs::path tempDir(const std::string& name) {
 // history), neighbour rebuilds and Morton re-sorts all along. With `many`,
 // 6 000 beads in a wider box: enough for the multi-threaded stepping (work
 // split between threads, outer bodies grouped at every rebuild).
-void writeScenario(const fs::path& p, bool checkpoint, bool many = false) {
+// `law`: extra law parameters (e.g. a rolling resistance with its own history).
+void writeScenario(const fs::path& p, bool checkpoint, bool many = false,
+                   const std::string& law = "") {
   std::ofstream(p) << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
                    << "system:\n  dt: 2.0e-5\n  end_time: 0.08\n"
                    << "  output: {file: pour.h5, every: 0.02"
@@ -45,10 +47,12 @@ void writeScenario(const fs::path& p, bool checkpoint, bool many = false) {
                    << "interactions:\n"
                    << "  - between: [beads, beads]\n    solver: hertz-mindlin\n"
                    << "    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, "
-                      "friction: 0.5}\n"
+                      "friction: 0.5"
+                   << law << "}\n"
                    << "  - between: [beads, walls]\n    solver: hertz-mindlin\n"
                    << "    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, "
-                      "friction: 0.5}\n";
+                      "friction: 0.5"
+                   << law << "}\n";
 }
 
 int run(const std::string& args, const fs::path& dir, std::string* err = nullptr, int threads = 0) {
@@ -72,9 +76,9 @@ template <class T> std::vector<T> lastRows(const h5::File& f, const std::string&
 } // namespace
 
 namespace {
-void checkSplitRun(const std::string& name, bool many, int threads) {
+void checkSplitRun(const std::string& name, bool many, int threads, const std::string& law = "") {
   const fs::path dir = tempDir(name);
-  writeScenario(dir / "pour.yaml", true, many);
+  writeScenario(dir / "pour.yaml", true, many, law);
   REQUIRE(run("pour.yaml", dir, nullptr, threads) == 0);
   // Frames at t = 0, 0.02, ..., 0.08: continue from frame 1 (t = 0.02).
   REQUIRE(run("--restart pour.h5 --restart-frame 1", dir, nullptr, threads) == 0);
@@ -112,6 +116,11 @@ void checkSplitRun(const std::string& name, bool many, int threads) {
 TEST_CASE("restart: a run split by --restart is bit-identical to the uninterrupted run",
           "[restart]") {
   checkSplitRun("split", false, 0);
+}
+
+TEST_CASE("restart: bit-identical with the epsd rolling spring's history (6 doubles a contact)",
+          "[restart]") {
+  checkSplitRun("split-rolling", false, 0, ", rolling: epsd, rolling_friction: 0.1");
 }
 
 TEST_CASE("restart: bit-identical on 2 threads, 6 000 bodies (multi-threaded stepping)",

@@ -232,7 +232,9 @@ int checkCommand(const Options& o) {
   std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n",
               o.scenario.c_str(), world.models.size(), world.bodies.size(),
               world.interactions.size(), loader.describe().c_str());
-  // The critical time steps need the bodies' masses: assemble (no run).
+  // The critical time steps need the bodies' masses: assemble (no run, and
+  // no overlap relaxation: masses and initial speeds are what counts).
+  world.system.relaxSteps = 0;
   Assembly a = assemble(world, reg);
   printStabilityReport(stabilityReport(*a.simulation, world), stdout);
   return kExitOk;

@@ -325,3 +325,27 @@ TEST_CASE("hertz-mindlin: dynamic calibration of CASE.md section 10 (LIGGGHTS co
   CHECK(rel(v[5].y(), -0.11369479) < 1e-7);
   CHECK(rel(om[5].z(), 70.12104) < 1e-6);
 }
+
+TEST_CASE("hertz-mindlin: no_tension clamps the damped tensile end of a contact at zero") {
+  // Separating at 0.1 m/s with a small overlap: k_n delta < gamma_n v_n.
+  const auto run = [](const std::string& noTension) {
+    const auto law = make<HertzMindlin>({{"youngs_modulus", num(kE)},
+                                         {"poisson_ratio", num(kNu)},
+                                         {"restitution", num(0.5)},
+                                         {"friction", num(0.5)},
+                                         {"no_tension", text(noTension)}});
+    MiniWorld w(law, 1e-6);
+    w.addSphere(Vec3(0, 0, kR - 1e-8), Vec3(0.05, 0, 0.1));
+    w.addFloor();
+    w.pairs.emplace_back(0, 1);
+    w.state = {0, 0, 0};
+    vedo::Contact c = w.geometry(0);
+    vedo::SolveTotals tot;
+    law.solve(w.ctx(), &c, 1, w.state.data(), tot);
+    return c.force;
+  };
+  const Vec3 pulled = run("false"), clamped = run("true");
+  CHECK(pulled.z() < 0);
+  CHECK(pulled.x() == 0); // exact cap: mu max(F_n, 0) = 0 in tension
+  CHECK(clamped.isZero(0));
+}
