@@ -116,6 +116,8 @@ void applyMaterials(const Context& c, IactModel& im, const SourceLoc& betweenLoc
   const Material* a = groupMaterial(c, im.groupA, betweenLoc);
   const Material* b = groupMaterial(c, im.groupB, betweenLoc);
   if (!a && !b) return;
+  // One side without a material: the interaction's own params describe it.
+  if ((!a || !b) && !im.params.empty()) return;
   if (!a || !b)
     fail(betweenLoc, "group '" + (a ? im.groupB : im.groupA) + "' has no material while '" +
                          (a ? im.groupA : im.groupB) +
