@@ -6,7 +6,8 @@ vedo_add_plugin(contact-laws ENTRY src/Plugin.cpp
     src/SpringDashpotFriction.cpp
     src/HertzMindlin.cpp
     src/OneWaySpring.cpp
-    src/TwoWaySpring.cpp)
+    src/TwoWaySpring.cpp
+    src/ParallelBond.cpp)
 vedo_plugin_tests(contact-laws)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # Under the sanitizers clang leaves the Hertz batch's `omp simd` loop scalar

@@ -5,6 +5,7 @@
 #include "plugins/PluginLoader.hpp"
 #include "run/Progress.hpp"
 #include "run/Restart.hpp"
+#include "run/TimeStepCheck.hpp"
 #include "run/WallGaps.hpp"
 #include "scenario/ScenarioReader.hpp"
 
@@ -240,6 +241,18 @@ int runCommand(const Options& o) {
                    e.what(), obs.lastFrameTime, out.c_str());
     else
       std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
+    // Which estimate, if any, the run exceeds: the step or the overlap.
+    const StabilityReport report = stabilityReport(sim, world);
+    if (report.anyExceeded())
+      printStabilityReport(report, stderr);
+    else if (!report.steps.empty())
+      std::fprintf(stderr,
+                   "vedo-sim: dt = %g s is within every law's critical time step "
+                   "estimate and the expected overlaps are within max_overlap_ratio "
+                   "(vedo-sim check lists them); look for impacts faster than the "
+                   "expected 2 (max |v0| + sqrt(2 g H)), initial overlaps or "
+                   "stiffness\n",
+                   double(sim.dt()));
     code = kExitFault;
   } catch (const std::exception& e) {
     // A failed write (a full disk, an HDF5 error) or another error of the
@@ -344,6 +357,11 @@ int checkCommand(const Options& o) {
   std::printf("%s: ok (%zu models, %zu bodies, %zu interactions; plugins: %s)\n",
               o.scenario.c_str(), world.models.size(), world.bodies.size(),
               world.interactions.size(), loader.describe().c_str());
+  // The critical time steps need the bodies' masses: assemble (no run, and
+  // no overlap relaxation: masses and initial speeds are what counts).
+  world.system.relaxSteps = 0;
+  Assembly a = assemble(world, reg);
+  printStabilityReport(stabilityReport(*a.simulation, world), stdout);
   return kExitOk;
 }
 

@@ -12,8 +12,9 @@ using namespace scenario;
 
 namespace {
 
-const std::vector<std::string> kTopKeys{"vedo",    "plugins",      "system",      "models",
-                                        "objects", "interactions", "measurements", "insert"};
+const std::vector<std::string> kTopKeys{"vedo",         "plugins",      "system",
+                                        "materials",    "models",       "objects",
+                                        "interactions", "measurements", "insert"};
 
 // A scenario is a text file someone wrote: a device (/dev/zero) or a file
 // of gigabytes would be read without end, so both are refused up front.
@@ -95,7 +96,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
   DOWorld world;
   world.file = nameForMessages;
   world.text = text;
-  Context c{registry, nameForMessages, baseDir, world, ModelShapes(registry)};
+  Context c{registry, nameForMessages, baseDir, world, ModelShapes(registry), {}, {}};
 
   const Entry& version = top.require("vedo", "the scenario format version: 1");
   if (integer(version, 0, 1000000) != 1)
@@ -104,6 +105,7 @@ DOWorld readScenarioText(const std::string& text, const std::string& nameForMess
   if (const Entry* p = top.find("plugins")) world.plugins = readPlugins(*p);
   readSystem(c, top.require("system", "dt, end_time, ..."));
   if (bodyCap > 0) world.system.maxBodies = std::min(world.system.maxBodies, bodyCap);
+  if (const Entry* m = top.find("materials")) readMaterials(c, *m);
   readModels(c, top.require("models", "a map of model name -> {shape: ..., ...}"));
   readObjects(c, top.require("objects", "a list of bodies and generators"));
   if (const Entry* i = top.find("insert")) readInserts(c, *i);
