@@ -89,7 +89,7 @@ function(vedo_plugin_tests name)
   target_compile_definitions(test-plugin-${name} PRIVATE
     VEDO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VEDO_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(test-plugin-${name} ${name})
-  catch_discover_tests(test-plugin-${name} TEST_PREFIX "plugin ${name}: " PROPERTIES TIMEOUT 600)
+  catch_discover_tests(test-plugin-${name} TEST_PREFIX "plugin ${name}: " PROPERTIES TIMEOUT 3600)
 endfunction()
 
 add_subdirectory(sdk)

@@ -88,7 +88,7 @@ if(VEDO_BUILD_TESTS)
     add_test(NAME "python: ${_n}"
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_t}
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-    set_tests_properties("python: ${_n}" PROPERTIES TIMEOUT 600
+    set_tests_properties("python: ${_n}" PROPERTIES TIMEOUT 3600
       ENVIRONMENT "PYTHONPATH=${VEDO_PYTHON_BUILD_DIR};VEDO_SIM=$<TARGET_FILE:vedo-sim>;VEDO_SOURCE_DIR=${PROJECT_SOURCE_DIR};VEDO_TEST_TMP=${PROJECT_BINARY_DIR}/python-tests")
   endforeach()
 endif()

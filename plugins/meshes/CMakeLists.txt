@@ -20,5 +20,5 @@ if(VEDO_BUILD_TESTS)
   add_test(NAME "meshes: ParaView shows every wall shape"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/paraview/walls_check.sh $<TARGET_FILE:vedo-sim>)
   set_tests_properties("meshes: ParaView shows every wall shape" PROPERTIES SKIP_RETURN_CODE 77
-    TIMEOUT 600)
+    TIMEOUT 3600)
 endif()

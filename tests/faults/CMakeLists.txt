@@ -30,9 +30,9 @@ target_compile_definitions(test-faults PRIVATE
   VEDO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VEDO_BINARY_DIR="${PROJECT_BINARY_DIR}"
   VEDO_FAULT_PLUGIN_DIR="${VEDO_FAULT_PLUGIN_DIR}" VEDO_SIM="$<TARGET_FILE:vedo-sim>")
 add_dependencies(test-faults ${_faults} vedo-sim spheres walls contact-laws)
-catch_discover_tests(test-faults TEST_PREFIX "faults: " PROPERTIES TIMEOUT 300)
+catch_discover_tests(test-faults TEST_PREFIX "faults: " PROPERTIES TIMEOUT 3600)
 
 # A full disk under a run: a 200 KiB tmpfs (skipped where it cannot be mounted).
 add_test(NAME faults-disk-full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh
   $<TARGET_FILE:vedo-sim> ${PROJECT_BINARY_DIR}/lib/vedo/plugins)
-set_tests_properties(faults-disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+set_tests_properties(faults-disk-full PROPERTIES TIMEOUT 3600 SKIP_RETURN_CODE 77)

@@ -514,9 +514,12 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
   int opened = 0;
   for (int attempt = 0; attempt < 6; ++attempt) {
     const std::string path = (dir / ("kill" + std::to_string(attempt) + ".h5")).string();
+    int toParent[2];
+    REQUIRE(::pipe(toParent) == 0);
     const pid_t child = ::fork();
     REQUIRE(child >= 0);
     if (child == 0) {
+      ::close(toParent[0]);
       // The child writes frames until it is killed; it never closes the file.
       try {
         vedo::Simulation sim;
@@ -525,20 +528,28 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
         for (int f = 0;; ++f) {
           setFrame(sim, f % 1000);
           out.write(sim);
+          if (f == 0) {
+            const char ready = 1; // the file exists, with its first frame
+            if (::write(toParent[1], &ready, 1) != 1) ::_exit(4);
+          }
         }
       } catch (...) {
       }
       ::_exit(3);
     }
-    // Let it write a few frames, then kill it without warning.
-    ::usleep(useconds_t(20000 + 90000 * attempt));
+    ::close(toParent[1]);
+    // Wait (without a clock: a loaded machine may take long) until the child
+    // has written its first frame, let it write more for a while that differs
+    // per attempt, then kill it without warning.
+    char ready = 0;
+    const bool started = ::read(toParent[0], &ready, 1) == 1;
+    ::close(toParent[0]);
+    if (started) ::usleep(useconds_t(20000 + 90000 * attempt));
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
+    REQUIRE(started);
     REQUIRE(WIFSIGNALED(status));
-
-    // Killed before the writer was made: no file under the result's name.
-    if (!fs::exists(path)) continue;
     H5 f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
     REQUIRE(f.id >= 0);
     ++opened;
@@ -558,7 +569,7 @@ TEST_CASE("result file: a process killed while writing leaves a readable file", 
     const std::string text = slurp(dir / ("kill" + std::to_string(attempt) + ".xmf"));
     CHECK(count(text, "GridType=\"Uniform\"") <= t);
   }
-  CHECK(opened >= 3);
+  CHECK(opened == 6);
   CHECK_FALSE(fs::exists(dir / "kill5.h5.partial"));
   fs::remove_all(dir);
 }
