@@ -37,7 +37,7 @@ bool has(const std::string& text, const std::string& part) {
 
 } // namespace
 
-TEST_CASE("--opt=value, -o and -q work like their long forms") {
+TEST_CASE("options take \"--opt=value\", and -o and -q work like their long forms") {
   TempDir dir("vedo-conv");
   const auto f = dir.write("s.yaml", kScenario);
   const auto a =
