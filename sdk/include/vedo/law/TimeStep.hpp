@@ -5,9 +5,9 @@
 //     range used in practice is 0.1 - 0.4 T_R; 0.2 is the conservative end).
 //   Hertz contact time at impact speed v (Johnson 1985, eq. 11.24):
 //     t_H = 2.868 (m*^2 / (R* E*^2 v))^(1/5); a linear spring-dashpot:
-//     t_c = pi / sqrt(k_n / m* - (zeta omega)^2). A step of t/50 resolves a
-//     contact to about 1 % in restitution and peak force with velocity
-//     Verlet (Kruggel-Emden et al. 2008); t/10 is the stability edge.
+//     t_c = pi / sqrt(k_n / m* - (zeta omega)^2). A step of t/20 resolves a
+//     contact with at least 20 steps, the usual rule of thumb (the Hertz
+//     impact test uses t/4000); t/10 is near the explicit scheme's limit.
 #pragma once
 
 #include "vedo/ImpactSolver.hpp"
@@ -17,7 +17,7 @@
 namespace vedo::law {
 
 constexpr Scalar kRayleighFraction = 0.2;
-constexpr Scalar kContactFraction = 1.0 / 50;
+constexpr Scalar kContactFraction = 1.0 / 20;
 
 inline Scalar rayleighTime(Scalar R, Scalar rho, Scalar G, Scalar nu) {
   return 3.14159265358979323846 * R * std::sqrt(rho / G) / (0.1631 * nu + 0.8766);
@@ -40,7 +40,7 @@ inline TimeStepEstimate rayleighEstimate(Scalar R, Scalar rho, Scalar G, Scalar 
           "surface waves across the smallest body resolved (0.1-0.4 T_R in use)"};
 }
 inline TimeStepEstimate contactEstimate(const std::string& what, Scalar t) {
-  return {what, t, kContactFraction, "about 1 % accuracy in restitution and peak force"};
+  return {what, t, kContactFraction, "at least 20 steps per contact, the usual rule of thumb"};
 }
 inline std::string atSpeed(const std::string& what, Scalar v) {
   std::ostringstream s;
