@@ -123,6 +123,8 @@ int runCommand(const Options& o) {
   Assembly a = assemble(world, reg);
   std::vector<DOStatus>().swap(world.bodies); // the BodyStore holds them now
   Simulation& sim = *a.simulation;
+  // From the initial state: what a blow-up is checked against.
+  const StabilityReport stability = stabilityReport(sim, world);
   if (!o.restart.empty()) {
     const std::uint64_t frame = restoreCheckpoint(sim, o.restart, o.restartFrame);
     if (!o.quiet)
@@ -165,7 +167,7 @@ int runCommand(const Options& o) {
     else
       std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
     // Which estimate, if any, the run exceeds: the step or the overlap.
-    const StabilityReport report = stabilityReport(sim, world);
+    const StabilityReport& report = stability;
     if (report.anyExceeded())
       printStabilityReport(report, stderr);
     else if (!report.steps.empty())
