@@ -192,6 +192,8 @@ int runCommand(const Options& o) {
     std::fprintf(stderr, "vedo-sim: warning: %s\n", w.c_str());
   std::vector<DOStatus>().swap(world.bodies); // the BodyStore holds them now
   Simulation& sim = *a.simulation;
+  // From the initial state: what a blow-up is checked against.
+  const StabilityReport stability = stabilityReport(sim, world);
   if (!o.restart.empty()) {
     const std::uint64_t frame = restoreCheckpoint(sim, o.restart, o.restartFrame);
     if (!o.quiet)
@@ -242,7 +244,7 @@ int runCommand(const Options& o) {
     else
       std::fprintf(stderr, "vedo-sim: simulation stopped: %s\n", e.what());
     // Which estimate, if any, the run exceeds: the step or the overlap.
-    const StabilityReport report = stabilityReport(sim, world);
+    const StabilityReport& report = stability;
     if (report.anyExceeded())
       printStabilityReport(report, stderr);
     else if (!report.steps.empty())
