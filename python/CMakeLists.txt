@@ -81,14 +81,15 @@ if(VEDO_BUILD_TESTS)
       "(python3-pytest, python3-h5py)")
     return()
   endif()
-  # One ctest entry per test file; each runs in its own scratch folder.
+  # One ctest entry per test file, run from the build tree (files go to
+  # pytest's temporary folders; no bytecode is written into the sources).
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(_t ${_tests})
     get_filename_component(_n ${_t} NAME_WE)
     add_test(NAME "python: ${_n}"
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_t}
-      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+      WORKING_DIRECTORY ${VEDO_PYTHON_BUILD_DIR})
     set_tests_properties("python: ${_n}" PROPERTIES TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=${VEDO_PYTHON_BUILD_DIR};VEDO_SIM=$<TARGET_FILE:vedo-sim>;VEDO_SOURCE_DIR=${PROJECT_SOURCE_DIR};VEDO_TEST_TMP=${PROJECT_BINARY_DIR}/python-tests")
+      ENVIRONMENT "PYTHONPATH=${VEDO_PYTHON_BUILD_DIR};VEDO_SIM=$<TARGET_FILE:vedo-sim>;VEDO_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
