@@ -17,6 +17,7 @@ void boundedBox(const Simulation& sim, Vec3& lo, Vec3& hi) {
   lo = Vec3::Constant(INFINITY);
   hi = -lo;
   for (Index k = 0; k < b.size(); ++k) {
+    if (b.shape[k] >= sim.shapes.size() || !sim.shapes[b.shape[k]].type) continue;
     const ShapeKind& kind = sim.shapes[b.shape[k]];
     Vec3 l, h;
     kind.type->bounds(b, k, kind.table.stride ? kind.table.row(b.shapeRow[k]) : nullptr, l, h);
@@ -72,13 +73,17 @@ void WallGeometry::create(h5::File& file, const Simulation& sim, const std::vect
   const BodyStore& b = sim.bodies;
   std::vector<std::int64_t> rows, firstVertex{0}, firstTriangle{0}, triangles;
   std::vector<BodyId> bodyIds;
+  // Only runs with walls need the box (a pass over every body).
   Vec3 lo, hi;
-  boundedBox(sim, lo, hi);
+  bool boxed = false;
   for (std::size_t r = 0; r < ids.size(); ++r) {
     const Index k = sim.indexOf(ids[r]);
     if (k == kNoIndex || b.invMass[k] != 0) continue;
+    // Bodies of no known shape (bare test set-ups) have nothing to draw.
+    if (b.shape[k] >= sim.shapes.size() || !sim.shapes[b.shape[k]].type) continue;
     const ShapeKind& kind = sim.shapes[b.shape[k]];
     const Scalar* row = kind.table.stride ? kind.table.row(b.shapeRow[k]) : nullptr;
+    if (!boxed) boundedBox(sim, lo, hi), boxed = true;
     const SurfaceTriangles s = kind.type->surfaceTriangles(row, regionOf(b, k, lo, hi));
     if (s.triangles.empty()) continue;
     const std::size_t base = local_.size();
