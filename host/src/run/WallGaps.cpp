@@ -58,11 +58,17 @@ std::vector<WallGap> wallGaps(const Simulation& s, Scalar smallest) {
         const Scalar reach = 2 * h[axis];          // the plate's own size across the edge
         const Vec3 mid = b.x[w] + h[axis] * u;
         WallGap worst;
-        for (int k = 0; k <= 8; ++k) {
-          const Vec3 p = mid + (-1 + k / 4.0) * h[1 - axis] * along;
+        int sealed = 0; // points of the edge within `smallest` of another wall
+        constexpr int kPoints = 17;
+        for (int k = 0; k < kPoints; ++k) {
+          const Vec3 p = mid + (-1 + 2.0 * k / (kPoints - 1)) * h[1 - axis] * along;
           Index other = kNoIndex;
           const Scalar d0 = distance(w, p, other);
-          if (!(d0 > smallest) || !std::isfinite(d0)) continue;
+          if (!(d0 > smallest)) {
+            ++sealed;
+            continue;
+          }
+          if (!std::isfinite(d0)) continue;
           // Sphere tracing: each distance is a lower bound, so no wall is skipped.
           Scalar t = 0;
           bool hit = false;
@@ -82,7 +88,10 @@ std::vector<WallGap> wallGaps(const Simulation& s, Scalar smallest) {
             worst.smallest = smallest;
           }
         }
-        if (worst.plate) out.push_back(worst);
+        // An edge that rests on another wall along a quarter of it or more
+        // closes on that wall; the rest of it overhangs the container (two
+        // walls crossing seal only the points next to the crossing).
+        if (worst.plate && 4 * sealed < kPoints) out.push_back(worst);
       }
   }
   return out;

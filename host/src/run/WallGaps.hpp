@@ -25,8 +25,10 @@ struct WallGap {
 // edge: a wall met within that reach is one the edge was meant to close on,
 // and a clearance larger than `smallest` (default: the smallest diameter of
 // the bodies that respond to forces) is reported, once per plate edge.
-// Edges already within `smallest` of another wall, or pointing at nothing
-// within reach (an open top, a funnel's orifice between two edges), pass.
+// Edges that rest on another wall (within `smallest`) along a quarter of
+// their 17 sample points or more (the part beyond overhangs the container,
+// as the walls of a hopper past its corners), or point at nothing within
+// reach (an open top, a funnel's orifice between two edges), pass.
 std::vector<WallGap> wallGaps(const Simulation& s, Scalar smallest = 0);
 
 // "scenario.yaml:18:5: the plate (model 'side') stops 0.01 m short of the
