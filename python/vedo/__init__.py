@@ -28,14 +28,19 @@ Simulation = _vedo.Simulation
 
 def _search_dirs(plugin_path):
     """vedo-sim's search order: --plugin-path folders, VEDO_PLUGIN_PATH, then
-    the plugins installed beside this package (<prefix>/lib/vedo/plugins); the
-    loader adds the build tree's plugin folder last."""
+    the plugins beside this package (installed: <prefix>/lib/vedo/plugins; in
+    the build tree: build/lib/vedo/plugins)."""
     dirs = Simulation._plugin_dirs(plugin_path)
     dirs += [d for d in os.environ.get("VEDO_PLUGIN_PATH", "").split(":") if d]
     here = os.path.dirname(os.path.abspath(__file__))
-    installed = os.path.normpath(os.path.join(here, "..", "..", "..", "vedo", "plugins"))
-    if os.path.isdir(installed):
-        dirs.append(installed)
+    # Relative to this package, as vedo-sim looks beside itself: installed
+    # (<prefix>/lib/python3/dist-packages/vedo -> <prefix>/lib/vedo/plugins)
+    # or in the build tree (build/python/vedo -> build/lib/vedo/plugins).
+    for beside in ((here, "..", "..", "..", "vedo", "plugins"), (here, "..", "..", "lib", "vedo", "plugins")):
+        d = os.path.normpath(os.path.join(*beside))
+        if os.path.isdir(d):
+            dirs.append(d)
+            break
     return dirs
 
 

@@ -27,9 +27,9 @@ TEST_CASE("sphere radius is required and must be positive", "[spheres]") {
   CHECK_THROWS_AS(Params::validate(Sphere::specs(), scalarRaw("radius", -1.0), {}, "sphere"),
                   InputError);
   CHECK_THROWS_AS(Params::validate(Sphere::specs(), RawParams{}, {}, "sphere"), InputError);
-  // Infinity passes the declared range, but a sphere cannot be infinite.
-  const Params inf = Params::validate(Sphere::specs(), scalarRaw("radius", INFINITY), {}, "sphere");
-  CHECK_THROWS_AS(s.shapeRow(inf), Error);
+  // A parameter is finite unless its spec allows infinity (the radius does not).
+  CHECK_THROWS_AS(Params::validate(Sphere::specs(), scalarRaw("radius", INFINITY), {}, "sphere"),
+                  InputError);
   CHECK(s.rowNames() == std::vector<std::string>{"radius"});
 }
 
