@@ -131,7 +131,7 @@ void edit(hid_t file, FuzzedDataProvider& in) {
   }
   if (op == 1) { // replace by any rank, extent and type
     const int rank = in.ConsumeIntegralInRange(0, 3);
-    std::vector<hsize_t> dims(std::size_t(rank));
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
     std::size_t n = 1;
     for (auto& d : dims) n *= (d = in.ConsumeIntegralInRange<hsize_t>(0, 20));
     const hid_t type = pickType(in);
@@ -173,7 +173,8 @@ void edit(hid_t file, FuzzedDataProvider& in) {
   if (n > 0 && n < 1000000) {
     const hsize_t at = in.ConsumeIntegralInRange<hsize_t>(0, hsize_t(n - 1));
     const int rank = H5Sget_simple_extent_ndims(space);
-    std::vector<hsize_t> dims(std::size_t(rank)), coord(std::size_t(rank));
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank)),
+        coord(static_cast<std::size_t>(rank));
     H5Sget_simple_extent_dims(space, dims.data(), nullptr);
     hsize_t rest = at;
     for (int k = rank - 1; k >= 0; --k)
