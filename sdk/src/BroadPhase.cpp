@@ -317,12 +317,19 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         dims[d] = std::max<std::int64_t>(1, std::int64_t(std::floor((hi[d] - lo[d]) / cut)) + 1);
       }
     }
-    // A few far-flung bodies must not make the grid explode: coarsen it.
+    // A few far-flung bodies, or a periodic cell much larger than what its
+    // bodies fill, must not make the grid explode: coarsen it (a periodic
+    // axis keeps at least three cells, so a cell still spans the cut-off).
     const std::int64_t cap = std::max<std::int64_t>(64, 4 * std::int64_t(small_.size()));
-    while (dims[0] * dims[1] * dims[2] > cap) {
-      for (int d = 0; d < 3; ++d)
-        if (!s_.periodic[d] && dims[d] > 1) dims[d] = (dims[d] + 1) / 2;
-      if (s_.periodic[0] && s_.periodic[1] && s_.periodic[2]) break;
+    for (bool coarser = true; coarser && dims[0] * dims[1] * dims[2] > cap;) {
+      coarser = false;
+      for (int d = 0; d < 3; ++d) {
+        const std::int64_t least = s_.periodic[d] ? 3 : 1;
+        if (dims[d] > least) {
+          dims[d] = std::max(least, (dims[d] + 1) / 2);
+          coarser = true;
+        }
+      }
     }
     for (int d = 0; d < 3; ++d)
       cell[d] = s_.periodic[d] ? (hi[d] - lo[d]) / Scalar(dims[d])

@@ -87,6 +87,26 @@ TEST_CASE("periodic boundaries: pairs across the cell are found with the right i
   }
 }
 
+TEST_CASE("a periodic cell much larger than its bodies fill gets a coarser grid, not a hang") {
+  // Periodic in x and y only, 400 x 400 search cells for 40 balls: the grid
+  // used to be coarsened along z alone, so the loop never ended (found by
+  // fuzz-scenario on its own seed). Pairs across the boundary still count.
+  std::vector<Vec3> x;
+  const double L = 1.0, r = 0.001;
+  for (int k = 0; k < 38; ++k) x.push_back(Vec3(0.3 + 0.01 * k, 0.5, 0.01));
+  x.push_back(Vec3(r * 0.999, 0.2, 0.01)); // touches its neighbour across x = 0
+  x.push_back(Vec3(L - r * 0.999, 0.2, 0.01));
+  DOWorld w = ballWorld(x, r, 1e-5, 1e-3);
+  w.system.periodic = {true, true, false};
+  w.system.boxLo = Vec3::Zero();
+  w.system.boxHi = Vec3(L, L, 1);
+  w.system.skin = 0.0005;
+  Assembly a = assemble(w, reg());
+  const Simulation& s = *a.simulation;
+  CHECK(s.contactCount() == 1);
+  CHECK(listed(s).count({39, 40}) == 1);
+}
+
 TEST_CASE("contact history survives neighbour rebuilds and spatial re-sorting") {
   // Two overlapping balls drifting together through many rebuilds: the
   // counting law's history must equal the number of steps in contact.
