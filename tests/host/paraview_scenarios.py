@@ -26,7 +26,7 @@ pvpython = shutil.which("pvpython")
 if not pvpython:
     print("skip: needs pvpython (Debian: paraview)")
     sys.exit(77)
-WALLS = {"plane", "plate", "cylinder", "rounded-plate", "plate-with-hole", "sieve"}
+WALLS = {"plane", "plate", "cylinder", "rounded-plate", "plate-with-hole", "sieve", "mesh"}
 failures = []
 
 
@@ -46,7 +46,9 @@ with tempfile.TemporaryDirectory() as work:
         name = os.path.splitext(os.path.basename(path))[0]
         run = os.path.join(work, name)
         os.mkdir(run)
-        # (No shipped scenario reads a data file, so the copy may live elsewhere.)
+        # The data the scenarios read (meshes/, ...) beside the shortened copy.
+        for d in glob.glob(os.path.join(src, "scenarios", "*", "")):
+            shutil.copytree(d, os.path.join(run, os.path.basename(os.path.dirname(d))))
         scen = os.path.join(run, name + ".yaml")
         with open(scen, "w") as f:
             f.write(short(open(path).read()))
