@@ -12,6 +12,17 @@
 
 namespace vedo {
 
+namespace {
+// Whole cut-off lengths in `length`, at most 2^20 (the grid is coarsened to
+// the body count anyway): bodies far apart, even at +-1e300, must neither
+// overflow the conversion to an integer nor the product of three axes.
+std::int64_t cellsAlong(Scalar length, Scalar cut) {
+  const Scalar cells = std::floor(length / cut);
+  constexpr Scalar kMost = Scalar(1 << 20);
+  return cells < kMost ? std::int64_t(cells) : std::int64_t(kMost); // also inf and NaN
+}
+} // namespace
+
 void BroadPhase::configure(const Setup& s) {
   s_ = s;
   images_.assign(1, Vec3::Zero());
@@ -308,13 +319,13 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
       if (s_.periodic[d]) {
         lo[d] = s_.lo[d];
         hi[d] = s_.hi[d];
-        dims[d] = std::int64_t(std::floor((hi[d] - lo[d]) / cut));
+        dims[d] = cellsAlong(hi[d] - lo[d], cut);
         if (dims[d] < 3)
           throw Error("the periodic cell along axis " + std::string(1, "xyz"[d]) +
                       " is shorter than three neighbour-search cells (" + std::to_string(3 * cut) +
                       " m); enlarge it");
       } else {
-        dims[d] = std::max<std::int64_t>(1, std::int64_t(std::floor((hi[d] - lo[d]) / cut)) + 1);
+        dims[d] = std::max<std::int64_t>(1, cellsAlong(hi[d] - lo[d], cut) + 1);
       }
     }
     // A few far-flung bodies, or a periodic cell much larger than what its

@@ -107,6 +107,19 @@ TEST_CASE("a periodic cell much larger than its bodies fill gets a coarser grid,
   CHECK(listed(s).count({39, 40}) == 1);
 }
 
+TEST_CASE("bodies 1e300 apart give a coarse grid, without overflowing its cell counts") {
+  // Restored from a hostile result file (found by fuzz-restart): the cell
+  // count along x was (2e300 / cut) converted to an integer, undefined
+  // behaviour; UBSan in the sanitizer tree checks this case.
+  DOWorld w = ballWorld({Vec3(-1e300, 0, 0), Vec3(1e300, 0, 0), Vec3(0, 0, 0), Vec3(0.0019, 0, 0)},
+                        0.001, 1e-5, 1e-3);
+  w.system.skin = 0.0005;
+  Assembly a = assemble(w, reg());
+  const Simulation& s = *a.simulation;
+  CHECK(s.contactCount() == 1);
+  CHECK(listed(s) == std::set<std::pair<BodyId, BodyId>>{{3, 4}});
+}
+
 TEST_CASE("contact history survives neighbour rebuilds and spatial re-sorting") {
   // Two overlapping balls drifting together through many rebuilds: the
   // counting law's history must equal the number of steps in contact.
