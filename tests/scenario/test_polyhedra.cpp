@@ -273,7 +273,7 @@ TEST_CASE("polyhedra: spheres and a cube on one sieve (sphere-sieve and polyhedr
   // (rests on its four wires), one smaller (falls through), and a cube on
   // the screen, all in one run.
   const double op = 4.75e-3, w = 1.4e-3, pitch = op + w, L = 0.02;
-  const double top = 0.5 * w, rho = 7800, kn = 1e4;
+  const double top = 0.5 * w, rhoSteel = 7800, knSieve = 1e4;
   const WireLinesProbe lines{L, w, op};
   const double xc = lines.at(3), yc = lines.at(3);     // a crossing
   const double xh = 0.5 * (lines.at(1) + lines.at(2)); // an opening's centre
@@ -283,9 +283,10 @@ TEST_CASE("polyhedra: spheres and a cube on one sieve (sphere-sieve and polyhedr
     << "system: {dt: 1.0e-5, end_time: 10, fields: [{type: gravity, g: [0, 0, -9.81]}], skin: "
        "1.0e-3}\n"
     << "models:\n"
-    << "  crossing: {shape: sphere, radius: 0.002, density: " << rho << ", group: balls}\n"
-    << "  big: {shape: sphere, radius: " << 0.7 * op << ", density: " << rho << ", group: balls}\n"
-    << "  small: {shape: sphere, radius: " << 0.4 * op << ", density: " << rho
+    << "  crossing: {shape: sphere, radius: 0.002, density: " << rhoSteel << ", group: balls}\n"
+    << "  big: {shape: sphere, radius: " << 0.7 * op << ", density: " << rhoSteel
+    << ", group: balls}\n"
+    << "  small: {shape: sphere, radius: " << 0.4 * op << ", density: " << rhoSteel
     << ", group: balls}\n"
     << "  cube: {shape: polyhedron, generator: box, half_extents: [0.004, 0.004, 0.004], density: "
        "2500, group: cubes}\n"
@@ -302,19 +303,19 @@ TEST_CASE("polyhedra: spheres and a cube on one sieve (sphere-sieve and polyhedr
     << "], id: 14}\n"
     << "interactions:\n"
     << "  - between: [balls, screen]\n    solver: spring-dashpot-friction\n"
-    << "    params: {kn: " << kn << ", restitution: 0.3, friction: 0.5}\n"
+    << "    params: {kn: " << knSieve << ", restitution: 0.3, friction: 0.5}\n"
     << "  - between: [cubes, screen]\n    solver: polyhedral-contact\n"
-    << "    params: {kn: " << kn << ", restitution: 0.3, friction: 0.5}\n";
+    << "    params: {kn: " << knSieve << ", restitution: 0.3, friction: 0.5}\n";
   Assembly as = load(y.str());
   Simulation& s = *as.simulation;
   while (s.time() < 0.4) s.step();
   const BodyStore& b = s.bodies;
   const Index crossing = s.indexOf(11), big = s.indexOf(12), small = s.indexOf(13),
               cube = s.indexOf(14);
-  const double m = b.mass[crossing], r = 0.002;
+  const double mSphere = b.mass[crossing], r = 0.002;
   const double overlap = r - (b.x[crossing].z() - top);
-  INFO("crossing: overlap " << overlap << " expected " << m * 9.81 / kn);
-  CHECK(std::abs(overlap / (m * 9.81 / kn) - 1) < 0.01);
+  INFO("crossing: overlap " << overlap << " expected " << mSphere * 9.81 / knSieve);
+  CHECK(std::abs(overlap / (mSphere * 9.81 / knSieve) - 1) < 0.01);
   CHECK(std::abs(b.x[crossing].x() - xc) < 1e-6);
   // The big sphere sits in its opening on the four wires' edges.
   const double rb = 0.7 * op, hRest = std::sqrt(rb * rb - 0.25 * op * op);

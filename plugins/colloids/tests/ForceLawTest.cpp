@@ -22,13 +22,16 @@ template <class F> double derivative(F f, double x, double step) {
 
 TEST_CASE("van der Waals force is -dU/dr of Hamaker's exact sphere-sphere energy", "[dlvo]") {
   const double A = 3.67e-20;
-  for (auto [R1, R2] : {std::pair{0.275e-6, 0.175e-6}, std::pair{0.225e-6, 0.225e-6}})
+  // (Plain variables, not a structured binding: clang 14 cannot capture one in a lambda.)
+  for (const auto& radii : {std::pair{0.275e-6, 0.175e-6}, std::pair{0.225e-6, 0.225e-6}}) {
+    const double R1 = radii.first, R2 = radii.second;
     for (double h : {4e-9, 1e-8, 5e-8, 2e-7, 1e-6}) {
       const double num =
           -derivative([&](double g) { return dlvo::vdwEnergy(g, R1, R2, A); }, h, 1e-3 * h);
       INFO("R1 " << R1 << " R2 " << R2 << " h " << h);
       CHECK(dlvo::vdwForce(h, R1, R2, A) == Approx(num).epsilon(1e-6));
     }
+  }
   // Near contact it is Derjaguin's -A R*/(6 h^2) (a check on the expression itself).
   const double R1 = 0.275e-6, R2 = 0.175e-6, Rs = R1 * R2 / (R1 + R2), h = 1e-10;
   CHECK(dlvo::vdwForce(h, R1, R2, A) == Approx(-A * Rs / (6 * h * h)).epsilon(2e-3));
@@ -42,8 +45,9 @@ TEST_CASE("double-layer force matches its closed form and -dU/dh", "[dlvo]") {
     // Equal potentials: 4 pi eps kappa R* psi^2 E/(1+E) (HHF with psi1 = psi2).
     const double closed = 4 * kPi * eps * kappa * Rs * psi * psi * E / (1 + E);
     CHECK(dlvo::edlForce(h, Rs, psi, psi, kappa, eps) == Approx(closed).epsilon(1e-12));
-    for (auto [p1, p2] :
+    for (const auto& psis :
          {std::pair{0.056, 0.056}, std::pair{0.034, 0.004}, std::pair{0.05, -0.02}}) {
+      const double p1 = psis.first, p2 = psis.second;
       const double num = -derivative(
           [&](double g) { return dlvo::edlEnergy(g, Rs, p1, p2, kappa, eps); }, h, 1e-3 * h);
       INFO("h " << h << " psi " << p1 << ", " << p2);
