@@ -1,4 +1,5 @@
 #include "output/WallGeometry.hpp"
+#include "output/Xdmf.hpp"
 
 #include "vedo/Simulation.hpp"
 
@@ -33,38 +34,6 @@ DrawingRegion regionOf(const BodyStore& b, Index body, const Vec3& lo, const Vec
   r.centre = b.q[body].conjugate() * (0.5 * (lo + hi) - b.x[body]);
   r.halfSize = std::max(0.5 * (hi - lo).norm(), Scalar(1e-3));
   return r;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    case '\'':
-      out += "&apos;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
 }
 
 } // namespace
@@ -181,14 +150,14 @@ void WallGeometry::release() {
 std::string WallGeometry::xdmf(const std::string& h5Name,
                                const std::vector<XdmfFrame>& frames) const {
   if (walls_.empty() || frames.empty()) return {};
-  const std::string h5 = escape(h5Name);
+  const std::string h5 = xmlEscape(h5Name);
   const std::string f = std::to_string(triangleBody_.size()), v = std::to_string(local_.size()),
                     p = std::to_string(pointFrames_);
   std::string out;
   out += "  <Grid Name=\"walls\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t t = 0; t < frames.size() && t < pointsOfFrame_.size(); ++t) {
     out += "  <Grid Name=\"walls_" + std::to_string(frames[t].step) + "\" GridType=\"Uniform\">\n";
-    out += "   <Time Value=\"" + number(frames[t].time) + "\"/>\n";
+    out += "   <Time Value=\"" + xmlNumber(frames[t].time) + "\"/>\n";
     out += "   <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + f + "\">\n";
     out += "    <DataItem Dimensions=\"" + f +
            " 3\" NumberType=\"Int\" Precision=\"8\" "

@@ -10,9 +10,7 @@
 
 namespace vedo::host {
 
-namespace {
-
-std::string escape(const std::string& s) {
+std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -38,11 +36,13 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-std::string number(double x) {
+std::string xmlNumber(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
 }
+
+namespace {
 
 struct Writer {
   std::string out;
@@ -117,12 +117,12 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
         {"model", &names.models},
         {"shape", &names.shapes}})
     for (std::size_t k = 0; k < list->size(); ++k)
-      table += "   <Attribute Name=\"" + escape(std::string(kind) + ": " + (*list)[k]) +
+      table += "   <Attribute Name=\"" + xmlEscape(std::string(kind) + ": " + (*list)[k]) +
                "\" AttributeType=\"Scalar\" Center=\"Grid\">\n    <DataItem Dimensions=\"1\" "
                "NumberType=\"Int\" Precision=\"4\" Format=\"XML\">" +
                std::to_string(k) + "</DataItem>\n   </Attribute>\n";
   Writer x;
-  x.h5 = escape(h5Name);
+  x.h5 = xmlEscape(h5Name);
   x.n = std::to_string(bodies);
   x.t = std::to_string(frames.size());
   x.out.reserve(512 + frames.size() * 2600);
@@ -131,7 +131,7 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
   x.out += "  <Grid Name=\"bodies\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::uint64_t f = 0; f < frames.size(); ++f) {
     x.out += "  <Grid Name=\"step_" + std::to_string(frames[f].step) + "\" GridType=\"Uniform\">\n";
-    x.out += "   <Time Value=\"" + number(frames[f].time) + "\"/>\n";
+    x.out += "   <Time Value=\"" + xmlNumber(frames[f].time) + "\"/>\n";
     // Polyvertex without connectivity: the points are the cells, in order.
     x.out += "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + x.n +
              "\" NodesPerElement=\"1\"/>\n";
@@ -163,7 +163,7 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
 std::string xdmfContactsText(const std::string& h5Name, std::uint64_t lineNodes,
                              std::uint64_t contacts, const std::vector<XdmfFrame>& frames) {
   Writer x;
-  x.h5 = escape(h5Name);
+  x.h5 = xmlEscape(h5Name);
   x.t = std::to_string(frames.size());
   const std::string m = std::to_string(contacts), k = std::to_string(lineNodes);
   x.out += "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
@@ -178,7 +178,7 @@ std::string xdmfContactsText(const std::string& h5Name, std::uint64_t lineNodes,
     // the point (seen from the second body) to its centre (/contacts/ends).
     x.out += "  <Grid Name=\"step_" + std::to_string(fr.step) +
              "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";
-    x.out += "   <Time Value=\"" + number(fr.time) + "\"/>\n";
+    x.out += "   <Time Value=\"" + xmlNumber(fr.time) + "\"/>\n";
     for (int half = 0; half < 2; ++half) {
       x.out +=
           "  <Grid Name=\"" + std::string(half ? "second" : "first") + "\" GridType=\"Uniform\">\n";

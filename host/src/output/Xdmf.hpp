@@ -10,6 +10,11 @@
 
 namespace vedo::host {
 
+// Text for XML attribute values and numbers (shortest exact, %.17g), shared
+// by the sidecars' writers.
+std::string xmlEscape(const std::string& s);
+std::string xmlNumber(double x);
+
 struct XdmfFrame {
   double time = 0;
   std::uint64_t step = 0;
