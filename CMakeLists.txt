@@ -46,6 +46,10 @@ if(VEDO_NATIVE)
   # compiler's headers, silenced for native builds only.
   list(APPEND VEDO_OPT_FLAGS -march=native -Wno-maybe-uninitialized)
 endif()
+# __FILE__ in any header the code expands (HDF5's, Boost's, ours) names the
+# file relative to the tree: an installed binary names no build or source path.
+add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=
+  -fmacro-prefix-map=${PROJECT_BINARY_DIR}/=)
 if(VEDO_SANITIZE)
   # GCC 12's flow analysis gives false maybe-uninitialized reports on
   # libstdc++'s own std::function/std::regex once ASan instruments them.

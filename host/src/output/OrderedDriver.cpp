@@ -125,8 +125,8 @@ void breakFile(OrderedFile& f, const char* what, int err) {
 
 // The first failure again, for every flush after it.
 herr_t failBroken(const OrderedFile& f) {
-  H5Epush2(H5E_DEFAULT, __FILE__, "flush", __LINE__, H5E_ERR_CLS, H5E_VFL, H5E_WRITEERROR,
-           "%s (nothing more is written to this file)", f.brokenWhy.c_str());
+  H5Epush2(H5E_DEFAULT, "OrderedDriver.cpp", "flush", __LINE__, H5E_ERR_CLS, H5E_VFL,
+           H5E_WRITEERROR, "%s (nothing more is written to this file)", f.brokenWhy.c_str());
   return -1;
 }
 

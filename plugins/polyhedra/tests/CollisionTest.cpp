@@ -107,15 +107,28 @@ TEST_CASE("SAT depth and normal agree with a brute-force support search", "[coll
     INFO("trial " << trial << " SAT depth " << -s.distance << " Minkowski " << exact << " search "
                   << bf.first);
     CHECK(std::abs(-s.distance - exact) < 1e-9 * A.radius);
-    CHECK(s.axis.dot(exactAxis) > 1 - 1e-9);
+    // The axis is the minimum's: the Minkowski difference reaches exactly the
+    // depth along it. (Compared as a support value, not as a direction: two
+    // faces within rounding of the same depth make either axis right.)
+    Scalar alongAxis = -1e300;
+    for (const Vec3& d : diff) alongAxis = std::max(alongAxis, s.axis.dot(d));
+    CHECK(std::abs(alongAxis - exact) < 1e-9 * A.radius);
+    CHECK(s.axis.dot(exactAxis) > 0); // and it faces the same way
     CHECK(-s.distance <= bf.first + 1e-12);
     CHECK(-s.distance >= bf.first - 1e-3 * A.radius); // the search gets close
-    // The manifold: normal from B to A, every point's depth at most the depth.
+    // The manifold: normal from B to A. collide() prefers a face axis to a
+    // deeper-by-less-than-tol one (a manifold, and no flicker at rest), so its
+    // axis is the minimum's or one within tol of it; every point's depth is at
+    // most the depth along that axis.
     Manifold m;
     REQUIRE(collide(A, B, R, t, 0, m));
     CHECK(m.count >= 1);
-    CHECK(m.normal.dot(-s.axis) > 1 - 1e-9);
-    for (int k = 0; k < m.count; ++k) CHECK(m.depth[k] <= -s.distance + 1e-12);
+    const Scalar tol = 1e-4 * std::min(A.radius, B.radius);
+    Scalar alongNormal = -1e300;
+    for (const Vec3& d : diff) alongNormal = std::max(alongNormal, -m.normal.dot(d));
+    CHECK(alongNormal >= exact - 1e-9 * A.radius);
+    CHECK(alongNormal <= exact + tol);
+    for (int k = 0; k < m.count; ++k) CHECK(m.depth[k] <= alongNormal + 1e-12);
     touching += m.count;
   }
   CHECK(touching > 60);
