@@ -106,6 +106,32 @@ private:
   Scalar f_, phase_;
 };
 
+// A wall that stays where it is while its surface moves: a conveyor belt
+// (velocity along the surface) or a roller turning in place (angular velocity
+// about its own centre). Contact laws see the material velocity
+// v + w x r at the contact point; the pose never changes, so the geometry
+// and the neighbour lists stay as they are.
+class SurfaceVelocity final : public MotionLaw {
+public:
+  explicit SurfaceVelocity(const Params& p)
+      : v_(p.vector("velocity")), w_(p.vector("angular_velocity")) {}
+  bool respondsToForces() const override { return false; }
+  Scalar kickDrift(const MotionContext&, BodyStore& b, const Index* ids,
+                   std::size_t n) const override {
+    for (std::size_t k = 0; k < n; ++k) {
+      b.v[ids[k]] = v_;
+      b.w[ids[k]] = w_;
+    }
+    return 0;
+  }
+  Scalar kick(const MotionContext&, BodyStore&, const Index*, std::size_t) const override {
+    return 0;
+  }
+
+private:
+  Vec3 v_, w_;
+};
+
 } // namespace
 
 ParamSpec externalForceParam() {
@@ -127,6 +153,13 @@ void registerBuiltinMotion(Registrar& r) {
        vectorParam("amplitude", "m", Vec3::Zero(), "shaking amplitude A"),
        scalarParam("frequency", "Hz", 0.0, 0.0, 1e9, "shaking frequency f"),
        scalarParam("phase", "rad", 0.0, -1e3, 1e3, "shaking phase")}));
+  r.addMotionLaw(makeFactory<SurfaceVelocity, MotionLaw>(
+      "surface_velocity",
+      "stays in place while its surface moves at v + w x r (r from the body's centre): a "
+      "conveyor belt (v along the surface) or a roller turning in place; forces do not affect it",
+      {vectorParam("velocity", "m/s", Vec3::Zero(), "surface velocity v (along the surface)"),
+       vectorParam("angular_velocity", "rad/s", Vec3::Zero(),
+                   "surface spin w about the body's centre")}));
   registerConstrainedMotion(r);
 }
 

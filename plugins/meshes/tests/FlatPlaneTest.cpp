@@ -113,3 +113,12 @@ TEST_CASE("meshes: a turning, gliding triangulated square follows the same presc
   followsPlane(squareDelaunay(h, 500, 9), "square-turntable", Quat::Identity(),
                "behavior: {law: prescribed, angular_velocity: [0, 0, 3], velocity: [0.05, 0, 0]}");
 }
+
+TEST_CASE("meshes: a triangulated conveyor belt drives the sphere as the analytic belt does") {
+  // surface_velocity: the triangles stay put while their surface moves (a
+  // belt along x, and a spin about the normal, a turntable whose geometry
+  // never turns); friction carries the sphere along with the plane's force.
+  followsPlane(squareDelaunay(h, 500, 11), "square-belt", Quat::Identity(),
+               "behavior: {law: surface_velocity, velocity: [-0.4, 0.2, 0], angular_velocity: "
+               "[0, 0, 3]}");
+}
