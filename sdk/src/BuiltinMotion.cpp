@@ -88,6 +88,7 @@ public:
                    std::size_t n) const override {
     const Scalar t1 = c.t + c.dt;
     const Scalar om = 2 * M_PI * f_;
+    const Scalar work = kinematicWork(b, ids, n, 0.5 * c.dt);
     for (std::size_t k = 0; k < n; ++k) {
       const Index i = ids[k];
       b.x[i] = b.x0[i] + v_ * t1 + a_ * (std::sin(om * t1 + phase_) - std::sin(phase_));
@@ -95,10 +96,11 @@ public:
       b.w[i] = w_;
       b.q[i] = integrateRotation(b.q[i], w_, c.dt);
     }
-    return 0;
+    return work;
   }
-  Scalar kick(const MotionContext&, BodyStore&, const Index*, std::size_t) const override {
-    return 0;
+  Scalar kick(const MotionContext& c, BodyStore& b, const Index* ids,
+              std::size_t n) const override {
+    return kinematicWork(b, ids, n, 0.5 * c.dt);
   }
 
 private:
@@ -116,16 +118,18 @@ public:
   explicit SurfaceVelocity(const Params& p)
       : v_(p.vector("velocity")), w_(p.vector("angular_velocity")) {}
   bool respondsToForces() const override { return false; }
-  Scalar kickDrift(const MotionContext&, BodyStore& b, const Index* ids,
+  Scalar kickDrift(const MotionContext& c, BodyStore& b, const Index* ids,
                    std::size_t n) const override {
+    const Scalar work = kinematicWork(b, ids, n, 0.5 * c.dt);
     for (std::size_t k = 0; k < n; ++k) {
       b.v[ids[k]] = v_;
       b.w[ids[k]] = w_;
     }
-    return 0;
+    return work;
   }
-  Scalar kick(const MotionContext&, BodyStore&, const Index*, std::size_t) const override {
-    return 0;
+  Scalar kick(const MotionContext& c, BodyStore& b, const Index* ids,
+              std::size_t n) const override {
+    return kinematicWork(b, ids, n, 0.5 * c.dt);
   }
 
 private:

@@ -40,6 +40,7 @@ void beltRun(const Belt& belt) {
   Assembly a = test::harness().assemble(y.str());
   Simulation& s = *a.simulation;
   const Index b = s.indexOf(1), g = s.indexOf(2); // ids count from 1
+  const Energies e0 = s.energies();
   const Vec3 beltAt = s.bodies.x[b];
   const double tStar = 2 * kU / (7 * kMu * kG);
   // Sliding: at t*/2 the sphere has v = mu g t and w = -(5/2) mu g t / R.
@@ -68,6 +69,22 @@ void beltRun(const Belt& belt) {
   CHECK(std::abs(s.bodies.v[g].y()) + std::abs(s.bodies.w[g].x()) + std::abs(s.bodies.w[g].z()) <
         1e-12);
   CHECK(s.bodies.x[b] == beltAt);
+  // The belt's work is booked as exchanged: kinetic + elastic + dissipated -
+  // exchanged keeps its start value. The belt worked mu m g u t* = 2 m u^2 / 7:
+  // half of it is the sphere's kinetic energy (1/2 m v^2 + 1/2 I w^2 =
+  // m u^2 / 7), half was dissipated by slip.
+  const Energies e = s.energies();
+  const double exchanged = e.exchanged - e0.exchanged;
+  const double balance =
+      (e.total() + e.dissipated - e.exchanged) - (e0.total() + e0.dissipated - e0.exchanged);
+  const double slip = e.dissipated - e0.dissipated;
+  INFO("dissipated " << slip << " J, kinetic " << e.kineticTranslational + e.kineticRotational
+                     << " J");
+  INFO("exchanged " << exchanged << " J (2 m u^2 / 7 = " << 2 * m * kU * kU / 7
+                    << " J), balance error " << balance << " J");
+  CHECK(std::abs(exchanged - 2 * m * kU * kU / 7) < 2e-3 * 2 * m * kU * kU / 7);
+  CHECK(std::abs(slip - m * kU * kU / 7) < 2e-3 * m * kU * kU / 7);
+  CHECK(std::abs(balance) < 1e-3 * exchanged);
   CHECK((s.bodies.v[b] - Vec3(kU, 0, 0)).norm() == 0.0);
 }
 

@@ -181,7 +181,10 @@ TEST_CASE("spring-dashpot-friction: single-step forces, cap and energy") {
     CHECK(w.state[2] == 0);
     CHECK(rel(w.state[0], xi) < 1e-12);
     CHECK(rel(tot.elasticEnergy, 0.5 * kKn * delta * delta + 0.5 * kt * xi * xi) < 1e-12);
-    CHECK(rel(tot.dissipated, (gn * 0.02 * 0.02 + gt * 0.01 * 0.01) * dt) < 1e-12);
+    // The dashpots, and the tangential force's work beyond the spring's gain:
+    // -F_t.v_t dt - 1/2 k_t (xi^2 - (xi - v_t dt)^2) = (g_t + k_t dt / 2) v_t^2 dt.
+    CHECK(rel(tot.dissipated, (gn * 0.02 * 0.02 + (gt + 0.5 * kt * dt) * 0.01 * 0.01) * dt) <
+          1e-12);
     CHECK(tot.active == 1);
   }
   SECTION("sliding: |F_t| = mu F_n and kt xi matches the capped force") {
@@ -194,6 +197,13 @@ TEST_CASE("spring-dashpot-friction: single-step forces, cap and energy") {
     CHECK(rel(ft.norm(), mu * fn) < 1e-12);
     CHECK((kt * Vec3(w.state[0], w.state[1], w.state[2]) + ft).norm() < 1e-12 * ft.norm());
     CHECK(ft.x() > 0); // the stretched spring pulls back towards +x
+    // Dissipated: the normal dashpot, and the slip: the tangential force's
+    // work -F_t.v_t dt less the spring's gain from the old history.
+    const Vec3 xiOld(-1e-4, 2e-5, 0), xiNew(w.state[0], w.state[1], w.state[2]);
+    const double slip =
+        -ft.dot(Vec3(0.01, 0, 0)) * dt - 0.5 * kt * (xiNew.squaredNorm() - xiOld.squaredNorm());
+    CHECK(slip > 0);
+    CHECK(rel(tot.dissipated, gn * 0.02 * 0.02 * dt + slip) < 1e-9);
   }
   SECTION("separated: nothing, history cleared") {
     w.b.x[0].z() = kR + 1e-7;

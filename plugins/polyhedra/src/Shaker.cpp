@@ -30,13 +30,18 @@ Scalar Shaker::kickDrift(const MotionContext& c, BodyStore& b, const Index* ids,
                          std::size_t n) const {
   Vec3 dx, v;
   at(c.t + c.dt, dx, v);
+  const Scalar work = kinematicWork(b, ids, n, 0.5 * c.dt);
   for (std::size_t k = 0; k < n; ++k) {
     const Index i = ids[k];
     b.x[i] = b.x0[i] + dx;
     b.v[i] = v;
     b.w[i].setZero();
   }
-  return 0;
+  return work;
+}
+
+Scalar Shaker::kick(const MotionContext& c, BodyStore& b, const Index* ids, std::size_t n) const {
+  return kinematicWork(b, ids, n, 0.5 * c.dt);
 }
 
 } // namespace vedo::poly

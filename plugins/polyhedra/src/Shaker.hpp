@@ -18,9 +18,7 @@ public:
   bool respondsToForces() const override { return false; }
   Scalar kickDrift(const MotionContext& c, BodyStore& b, const Index* ids,
                    std::size_t n) const override;
-  Scalar kick(const MotionContext&, BodyStore&, const Index*, std::size_t) const override {
-    return 0;
-  }
+  Scalar kick(const MotionContext& c, BodyStore& b, const Index* ids, std::size_t n) const override;
   // Displacement from x0 and velocity at time t.
   void at(Scalar t, Vec3& dx, Vec3& v) const;
 

@@ -48,4 +48,20 @@ public:
   virtual void restoreState(const std::vector<std::uint64_t>&) {}
 };
 
+// What bodies under a kinematic law (one forces do not affect: a moving wall,
+// a belt, a shaker) give to what touches them in half a step h: the impacts
+// on such a body are the reactions of the forces it exerts, so the work is
+// -(f . v + t . w) h. A kinematic law returns this from kickDrift before it
+// sets the new velocities (the impacts and velocities of the step before)
+// and from kick (the new ones): the trapezoidal rule over the step, so that
+// the energy balance closes when walls move.
+inline Scalar kinematicWork(const BodyStore& b, const Index* ids, std::size_t n, Scalar h) {
+  Scalar p = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index i = ids[k];
+    p += b.f[i].dot(b.v[i]) + b.t[i].dot(b.w[i]);
+  }
+  return -p * h;
+}
+
 } // namespace vedo

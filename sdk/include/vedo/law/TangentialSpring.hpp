@@ -73,14 +73,19 @@ inline TangentialOut coulombSpring(Scalar& xx, Scalar& xy, Scalar& xz, Scalar tx
     o.fx = s * px, o.fy = s * py, o.fz = s * pz;
     const Scalar invKt = 1 / kt;
     const Scalar nx = -o.fx * invKt, ny = -o.fy * invKt, nz = -o.fz * invKt;
-    // Sliding: the work the force does on the contact, less the spring's
-    // gain: k_t xi.t dt of the trial increment (the same first-order step as
-    // the sticking tally) plus 1/2 k_t (|xi_new|^2 - |xi_trial|^2) of the
-    // rescaling.
+    // Sliding: the work the force does on the contact, -F.t dt, less the
+    // spring's gain 1/2 k_t (|xi_new|^2 - |xi_old|^2), xi_old = xi_trial - t dt.
+    // (Exact in steady sliding, cap |t| dt, however far the contact slips in
+    // one step compared with the spring's reach cap / k_t.)
     const Scalar xt = xx * tx + xy * ty + xz * tz;
-    const Scalar slip = -(o.fx * tx + o.fy * ty + o.fz * tz) * dt - kt * xt * dt +
-                        0.5 * kt * (xx * xx + xy * xy + xz * xz - nx * nx - ny * ny - nz * nz);
-    o.dissipated = o.slide ? slip : gt * t2 * dt;
+    const Scalar slip = -(o.fx * tx + o.fy * ty + o.fz * tz) * dt +
+                        0.5 * kt *
+                            (xx * xx + xy * xy + xz * xz - 2 * xt * dt + t2 * dt * dt - nx * nx -
+                             ny * ny - nz * nz);
+    // Sticking: the same balance, -F.t dt - 1/2 k_t (|xi_trial|^2 - |xi_old|^2)
+    // = (g_t + k_t dt / 2) |t|^2 dt (the dashpot, and what the spring force
+    // taken at the end of the step does beyond the spring's gain).
+    o.dissipated = o.slide ? slip : (gt + Scalar(0.5) * kt * dt) * t2 * dt;
     xx = o.slide ? nx : xx, xy = o.slide ? ny : xy, xz = o.slide ? nz : xz;
   } else {
     const Scalar f2 = kt * kt * (xx * xx + xy * xy + xz * xz);
