@@ -31,6 +31,7 @@ TEST_CASE("prescribed shaker: position, velocity and orientation follow the clos
     << "    params: {kn: 1.0e4, restitution: 0.5, friction: 0.5}\n";
   Assembly a = test::harness().assemble(y.str());
   Simulation& s = *a.simulation;
+  const Energies e0 = s.energies();
   int checked = 0;
   for (std::uint64_t target : {1ull, 7ull, 1000ull, 1733ull, 4000ull, 10001ull}) {
     const std::uint64_t n = target - s.stepIndex();
@@ -52,5 +53,14 @@ TEST_CASE("prescribed shaker: position, velocity and orientation follow the clos
   }
   CHECK(checked == 6);
   // The grains did touch it (so its motion was checked under load).
-  CHECK(s.energies().dissipated > 0);
+  const Energies e = s.energies();
+  CHECK(e.dissipated > 0);
+  // What the shaker put into the grains is booked as exchanged, so the
+  // balance closes to the integration error (1 % of the work put in).
+  const double balance =
+      (e.total() + e.dissipated - e.exchanged) - (e0.total() + e0.dissipated - e0.exchanged);
+  INFO("exchanged " << e.exchanged - e0.exchanged << " J, dissipated " << e.dissipated
+                    << " J, balance error " << balance << " J");
+  CHECK(e.exchanged - e0.exchanged > 0);
+  CHECK(std::abs(balance) < 1e-2 * (e.exchanged - e0.exchanged));
 }
