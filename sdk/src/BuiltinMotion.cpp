@@ -3,6 +3,7 @@
 // through the same registry as plugin laws (registerBuiltins), so they have no special status.
 #include "vedo/BuiltinMotion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vedo {
@@ -77,24 +78,35 @@ public:
   }
 };
 
-// x(t) = x0 + v t + A sin(2 pi f t + phase); constant angular velocity.
+// x(t) = x0 + v s + A (sin(2 pi f s + phase) - sin(phase)), s = t - start
+// once t passes start (at rest before: a gate that opens after the fill has
+// settled); constant angular velocity from start on.
 class Prescribed final : public MotionLaw {
 public:
   explicit Prescribed(const Params& p)
       : v_(p.vector("velocity")), w_(p.vector("angular_velocity")), a_(p.vector("amplitude")),
-        f_(p.scalar("frequency")), phase_(p.scalar("phase")) {}
+        f_(p.scalar("frequency")), phase_(p.scalar("phase")), start_(p.scalar("start")) {}
   bool respondsToForces() const override { return false; }
   Scalar kickDrift(const MotionContext& c, BodyStore& b, const Index* ids,
                    std::size_t n) const override {
-    const Scalar t1 = c.t + c.dt;
-    const Scalar om = 2 * M_PI * f_;
+    const Scalar s1 = c.t + c.dt - start_;
     const Scalar work = kinematicWork(b, ids, n, 0.5 * c.dt);
+    if (!(s1 > 0)) {
+      for (std::size_t k = 0; k < n; ++k) {
+        b.v[ids[k]].setZero();
+        b.w[ids[k]].setZero();
+      }
+      return work;
+    }
+    // The part of this step after start (all of it once started).
+    const Scalar turn = std::min(c.dt, s1);
+    const Scalar om = 2 * M_PI * f_;
     for (std::size_t k = 0; k < n; ++k) {
       const Index i = ids[k];
-      b.x[i] = b.x0[i] + v_ * t1 + a_ * (std::sin(om * t1 + phase_) - std::sin(phase_));
-      b.v[i] = v_ + a_ * om * std::cos(om * t1 + phase_);
+      b.x[i] = b.x0[i] + v_ * s1 + a_ * (std::sin(om * s1 + phase_) - std::sin(phase_));
+      b.v[i] = v_ + a_ * om * std::cos(om * s1 + phase_);
       b.w[i] = w_;
-      b.q[i] = integrateRotation(b.q[i], w_, c.dt);
+      b.q[i] = integrateRotation(b.q[i], w_, turn);
     }
     return work;
   }
@@ -105,7 +117,7 @@ public:
 
 private:
   Vec3 v_, w_, a_;
-  Scalar f_, phase_;
+  Scalar f_, phase_, start_;
 };
 
 // A wall that stays where it is while its surface moves: a conveyor belt
@@ -150,13 +162,15 @@ void registerBuiltinMotion(Registrar& r) {
   r.addMotionLaw(makeFactory<Fixed, MotionLaw>("fixed", "does not move", {}));
   r.addMotionLaw(makeFactory<Prescribed, MotionLaw>(
       "prescribed",
-      "moves as x0 + v t + A (sin(2 pi f t + phase) - sin(phase)), spins at a constant rate; "
-      "forces do not affect it",
+      "moves as x0 + v s + A (sin(2 pi f s + phase) - sin(phase)), s = t - start, and spins at "
+      "a constant rate from start on (at rest before); forces do not affect it",
       {vectorParam("velocity", "m/s", Vec3::Zero(), "constant velocity v"),
        vectorParam("angular_velocity", "rad/s", Vec3::Zero(), "constant angular velocity"),
        vectorParam("amplitude", "m", Vec3::Zero(), "shaking amplitude A"),
        scalarParam("frequency", "Hz", 0.0, 0.0, 1e9, "shaking frequency f"),
-       scalarParam("phase", "rad", 0.0, -1e3, 1e3, "shaking phase")}));
+       scalarParam("phase", "rad", 0.0, -1e3, 1e3, "shaking phase"),
+       scalarParam("start", "s", 0.0, 0.0, 1e12,
+                   "time the motion starts (a gate opening after the fill settles)")}));
   r.addMotionLaw(makeFactory<SurfaceVelocity, MotionLaw>(
       "surface_velocity",
       "stays in place while its surface moves at v + w x r (r from the body's centre): a "

@@ -61,9 +61,10 @@ double worstOverlap(const Simulation& s, BodyId lo, BodyId hi) {
 } // namespace
 
 TEST_CASE("insertion: a rate in bodies/s is followed within one body, with no overlap") {
+  // every: one body per insertion step, the finest the rate allows.
   Assembly a = test::harness().assemble(
       scene("{model: bead, box: {lo: [-0.015, -0.015, 0.03], hi: [0.015, 0.015, 0.05]}, rate: "
-            "4000, start: 0.01, end: 0.11, velocity: [0, 0, -0.5], seed: 4}"));
+            "4000, start: 0.01, end: 0.11, every: 2.5e-4, velocity: [0, 0, -0.5], seed: 4}"));
   Simulation& s = *a.simulation;
   REQUIRE(s.insertions.size() == 1);
   const InsertionState& r = s.insertions[0];
@@ -94,6 +95,42 @@ TEST_CASE("insertion: a rate in bodies/s is followed within one body, with no ov
   CHECK(worst <= 0); // placed clear of everything (tolerance 0)
 }
 
+TEST_CASE("insertion: by default a stream enters in batches, each clear of the one before") {
+  // Through a face at 0.5 m/s: a batch waits until the one before has moved
+  // a diameter (2 mm / 0.5 m/s = 4 ms) and fills at most half of what random
+  // placement can (0.5 x 0.547 of the 3 x 3 cm face over pi r^2 = 78 beads);
+  // so 5000 beads/s go in 20 beads every 4 ms: an insertion step (and its
+  // neighbour rebuild) a batch, not a body.
+  Assembly a = test::harness().assemble(
+      scene("{model: bead, face: {centre: [0, 0, 0.05], normal: [0, 0, -1], half_length_x: 0.015, "
+            "half_length_y: 0.015}, rate: 5000, start: 0, end: 0.1, velocity: [0, 0, -0.5], "
+            "seed: 5}"));
+  Simulation& s = *a.simulation;
+  REQUIRE(s.insertions.size() == 1);
+  const InsertionState& r = s.insertions[0];
+  CHECK(r.count() == 500);
+  CHECK(r.everySteps == 200); // 4 ms of 2e-5 s
+  std::size_t batches = 0;
+  double worst = -1;
+  while (s.stepIndex() < 6000) {
+    const std::uint64_t before = r.inserted;
+    s.advance(1);
+    const double n = double(r.inserted), elapsed = s.time();
+    INFO("t = " << elapsed << " s, inserted " << n);
+    const double due = std::min(500.0, 5000 * elapsed);
+    REQUIRE(n <= due + 1e-9);         // never ahead of the rate
+    REQUIRE(n > due - 20 - 1 - 1e-9); // behind by at most a batch
+    if (r.inserted > before) {
+      worst = std::max(worst, worstOverlap(s, r.firstId + before, r.firstId + r.inserted));
+      ++batches;
+    }
+  }
+  CHECK(r.inserted == 500);
+  CHECK(r.failedSteps == 0);
+  CHECK(batches == 25); // at 4, 8, ..., 96 ms and the last step (100 ms); none due at 0
+  CHECK(worst <= 0);
+}
+
 TEST_CASE("insertion: kg/s with a log-normal distribution; the inserted sizes pass KS at 1 %") {
   // 0.1 kg/s of beads d ~ log-normal(median 1.5 mm, sigma 0.25) by number,
   // truncated to [0.8, 3] mm, through a face 1 cm below the top.
@@ -111,13 +148,15 @@ TEST_CASE("insertion: kg/s with a log-normal distribution; the inserted sizes pa
   // Drawn: the longest run of bodies within 0.01 kg.
   CHECK(r.cumMass.back() <= 0.01 * (1 + 1e-12));
   CHECK(r.cumMass.back() > 0.01 - mmax);
+  // Behind the rate by at most one batch (what the rate brings between two
+  // insertion steps) and two bodies.
+  const double batch = 0.1 * double(r.everySteps) * 2e-5;
   while (s.stepIndex() < 5000) {
     s.advance(1);
     const double target = 0.1 * s.time();
     INFO("t = " << s.time());
     REQUIRE(r.insertedMass() <= target * (1 + 1e-12));
-    // Insertion steps are one mean body mass apart: within two bodies between them.
-    REQUIRE(r.insertedMass() > std::min(target, r.cumMass.back()) - 2 * mmax);
+    REQUIRE(r.insertedMass() > std::min(target, r.cumMass.back()) - batch - 2 * mmax);
   }
   REQUIRE(r.inserted == r.count());
   const SizeStatistics st = s.insertedStatistics(0);

@@ -64,3 +64,35 @@ TEST_CASE("prescribed shaker: position, velocity and orientation follow the clos
   CHECK(e.exchanged - e0.exchanged > 0);
   CHECK(std::abs(balance) < 1e-2 * (e.exchanged - e0.exchanged));
 }
+
+TEST_CASE("prescribed with start: at rest until start, then the closed form in t - start") {
+  // A gate: still while a fill settles, then sliding away and turning.
+  const Vec3 x0(0, 0, -0.01), v(0.5, 0, 0), w(0, 0, 2.0);
+  const double start = 0.0123, dt = 1e-5;
+  std::ostringstream y;
+  y.precision(17);
+  y << "vedo: 1\nplugins: [spheres, walls, contact-laws]\n"
+    << "system: {dt: " << dt << ", end_time: 1, fields: [{type: gravity, g: [0, 0, -9.81]}]}\n"
+    << "models:\n"
+    << "  gate: {shape: plate, half_length_x: 0.05, half_length_y: 0.05, thickness: 0.005, "
+       "density: 7800, behavior: {law: prescribed, velocity: [0.5, 0, 0], angular_velocity: [0, "
+       "0, 2], start: "
+    << start << "}}\n"
+    << "  grain: {shape: sphere, radius: 0.004, density: 2500}\n"
+    << "objects:\n  - {model: gate, position: [0, 0, -0.01]}\n"
+    << "  - {model: grain, position: [0.01, 0, -0.0035]}\n"
+    << "interactions:\n  - between: [grain, gate]\n    solver: spring-dashpot-friction\n"
+    << "    params: {kn: 1.0e4, restitution: 0.5, friction: 0.5}\n";
+  Assembly a = test::harness().assemble(y.str());
+  Simulation& s = *a.simulation;
+  const Index k = s.indexOf(1);
+  for (std::uint64_t target : {1ull, 600ull, 1230ull, 1231ull, 1500ull, 4001ull}) {
+    s.advance(target - s.stepIndex());
+    const double t = double(target) * dt, since = std::max(0.0, t - start);
+    INFO("t = " << t << ": x " << s.bodies.x[k].transpose());
+    CHECK((s.bodies.x[k] - (x0 + v * since)).norm() < 1e-14);
+    CHECK((s.bodies.v[k] - (t > start ? v : Vec3::Zero())).norm() == 0.0);
+    const Quat q(Eigen::AngleAxis<Scalar>(w.z() * since, Vec3::UnitZ()));
+    CHECK(std::abs(std::abs(s.bodies.q[k].dot(q)) - 1) < 1e-12);
+  }
+}

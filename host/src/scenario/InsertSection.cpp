@@ -384,13 +384,23 @@ void readInsert(Context& c, const Entry& item, int index, BodyId& nextId) {
                     num(drawnVolume / capacity) + " of the region's " + (face ? "area" : "volume") +
                     ", more than random placement can fill (" + num(jam) +
                     "); enlarge it or insert at a rate");
-  // Insertion steps: at a rate, about one body per step (at least dt);
-  // all at once: once at start, then retried up to 20 times until end.
+  // Insertion steps. At a rate, in batches, as LIGGGHTS' insert_every: each
+  // insertion step adds bodies (and costs a neighbour rebuild), so a body a
+  // step would rebuild every step. A batch waits until the one before has
+  // moved a largest diameter on (clear of the next), and is at most half of
+  // what random placement can fill, so it finds room; at least one body and
+  // one step apart. All at once: once at start, then retried up to 20 times
+  // until end.
   if (const Entry* ev = m.find("every")) {
     s.every = positive(*ev, "s");
   } else if (atRate) {
     const double bodiesPerSecond = double(s.count) / std::max(tLast - s.start, dt);
-    s.every = std::max(dt, 1 / bodiesPerSecond);
+    const double speed = face ? s.velocity.dot(s.axis) : s.velocity.norm();
+    const double clear = speed > 0 ? 2 * largest / speed : INFINITY;
+    const double perBody = drawnVolume / double(s.count); // area on a face
+    const double fit = 0.5 * jam * capacity / perBody / bodiesPerSecond;
+    s.every = std::max({dt, 1 / bodiesPerSecond, std::min(clear, fit)});
+    s.every = std::min(s.every, std::max(dt, tLast - s.start)); // one at start, one at end
   } else if (s.end > s.start) {
     s.every = std::max(dt, (s.end - s.start) / 20);
   }
