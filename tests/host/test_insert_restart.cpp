@@ -92,7 +92,10 @@ void checkSplit(const std::string& name, int threads, bool many) {
   const h5::File a = h5::File::open((dir / "fill.h5").string());
   const h5::File b = h5::File::open((dir / "fill-restart.h5").string());
   const auto inA = a.openDataset("checkpoint/inserted").readRows<std::uint64_t>(1, 1);
-  CHECK(inA.at(0) == 150); // 10 000 /s x 0.015 s, in by the restart point
+  // 10 000 /s x 0.015 s = 150 due by the restart point, in batches (the
+  // default): the last batch in is at most one batch (every x rate) behind.
+  CHECK(inA.at(0) <= 150);
+  CHECK(inA.at(0) > 100);
   CHECK(lastRows<std::uint64_t>(a, "checkpoint/inserted") ==
         lastRows<std::uint64_t>(b, "checkpoint/inserted"));
   CHECK(lastRows<std::uint64_t>(a, "checkpoint/inserted").at(0) == 500);
