@@ -459,7 +459,7 @@ void BroadPhase::build(const BodyStore& b, const std::vector<ShapeKind>& shapes,
         const Scalar gmax = gapOf(s, L.k);
         if (gmax < 0) continue;
         if (b.invMass[s] == 0 && b.invMass[L.k] == 0) continue;
-        if (L.type->surfaceDistance(b, L.k, L.row, b.x[s]) < b.radius[s] + margin + gmax)
+        if (L.type->surfaceWithin(b, L.k, L.row, b.x[s], b.radius[s] + margin + gmax))
           emit(s, L.k, 0);
       }
     }

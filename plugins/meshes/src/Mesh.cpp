@@ -72,6 +72,12 @@ Scalar Mesh::surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
   return surfaceDistanceBound(mesh(row), local, near);
 }
 
+bool Mesh::surfaceWithin(const BodyStore& b, Index body, const Scalar* row, const Vec3& p,
+                         Scalar reach) const {
+  const Vec3 local = b.q[body].conjugate() * (p - b.x[body]);
+  return meshes::surfaceWithin(mesh(row), local, reach);
+}
+
 void Mesh::bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const {
   const TriangleMesh& m = mesh(row);
   const Mat3 rot = b.q[body].toRotationMatrix();

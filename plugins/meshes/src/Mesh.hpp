@@ -22,6 +22,8 @@ public:
 
   std::vector<Scalar> shapeRow(const Params& p) const override;
   MassProperties massProperties(const Scalar* row) const override;
+  bool surfaceWithin(const BodyStore& b, Index body, const Scalar* row, const Vec3& p,
+                     Scalar reach) const override;
   Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
                          const Vec3& p) const override;
   void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const override;

@@ -144,4 +144,18 @@ Scalar surfaceDistanceBound(const TriangleMesh& m, const Vec3& p, std::vector<In
   return std::min(best, s);
 }
 
+bool surfaceWithin(const TriangleMesh& m, const Vec3& p, Scalar reach) {
+  if (!p.allFinite()) return true; // as surfaceDistanceBound's 0: the detector reports it
+  const Vec3 gap = (m.lo - p).cwiseMax(p - m.hi).cwiseMax(Vec3::Zero());
+  if (!(gap.squaredNorm() < reach * reach)) return false;
+  const Scalar r2 = reach * reach;
+  const Vec3 e = Vec3::Constant(reach);
+  return m.grid.any(p - e, p + e, [&](Index t) {
+    const auto& tri = m.triangles[t];
+    const TrianglePoint q = closestOnTriangle(p, m.vertices[tri[0]], m.vertices[tri[1]],
+                                              m.vertices[tri[2]], m.normals[t]);
+    return (p - q.point).squaredNorm() < r2;
+  });
+}
+
 } // namespace vedo::meshes

@@ -41,5 +41,8 @@ void meshContacts(const TriangleMesh& m, const Vec3& centre, Scalar reach, std::
 // A lower bound of the distance of `p` (body frame) from the surface, exact
 // when the surface is within a few grid cells.
 Scalar surfaceDistanceBound(const TriangleMesh& m, const Vec3& p, std::vector<Index>& near);
+// Whether a triangle of m comes closer to p than reach (both in the mesh's
+// frame): only the grid cells within reach, up to the first such triangle.
+bool surfaceWithin(const TriangleMesh& m, const Vec3& p, Scalar reach);
 
 } // namespace vedo::meshes

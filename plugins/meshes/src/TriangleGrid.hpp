@@ -7,6 +7,7 @@
 #pragma once
 
 #include "vedo/Types.hpp"
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -18,6 +19,26 @@ public:
   // The triangles whose boxes overlap cells touching the box [lo, hi],
   // sorted and without repeats (out is cleared first).
   void near(const Vec3& lo, const Vec3& hi, std::vector<Index>& out) const;
+  // Whether pred(t) holds for a triangle t listed in the cells touching
+  // [lo, hi]; stops at the first (a triangle in several cells may be asked
+  // more than once).
+  template <class Pred> bool any(const Vec3& lo, const Vec3& hi, Pred pred) const {
+    if (start_.empty()) return false;
+    auto a = cell(lo), b = cell(hi);
+    for (std::size_t d = 0; d < 3; ++d) {
+      if (b[d] < 0 || a[d] >= n_[d]) return false;
+      a[d] = std::max(a[d], 0L);
+      b[d] = std::min(b[d], n_[d] - 1);
+    }
+    for (long z = a[2]; z <= b[2]; ++z)
+      for (long y = a[1]; y <= b[1]; ++y)
+        for (long x = a[0]; x <= b[0]; ++x) {
+          const std::size_t c = std::size_t((z * n_[1] + y) * n_[0] + x);
+          for (Index e = start_[c]; e < start_[c + 1]; ++e)
+            if (pred(items_[e])) return true;
+        }
+    return false;
+  }
   Scalar cellSize() const { return h_; }
   std::size_t cells() const { return start_.empty() ? 0 : start_.size() - 1; }
   std::size_t entries() const { return items_.size(); }

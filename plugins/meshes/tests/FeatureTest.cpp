@@ -81,3 +81,40 @@ TEST_CASE("meshes: inside a box mesh one contact per face touched") {
   CHECK(two > 100);
   CHECK(three > 10);
 }
+
+TEST_CASE("meshes: surfaceWithin says what the brute-force distance to every triangle says") {
+  // The broad phase's question (is the surface within reach of a body
+  // centre?), answered from the grid cells within reach only, against the
+  // minimum over all triangles; on a box, a tube and a sliver-rich
+  // Delaunay square, for points inside, outside and far away.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<Scalar> u(-1, 1), ur(0.001, 0.2);
+  const std::vector<std::pair<std::string, Surface>> surfaces = {
+      {"sbox.obj", box(Vec3(0.3, 0.2, 0.1))},
+      {"stube.obj", tube(0.1, 0.2, 24, 0.0)},
+      {"sdelaunay.obj", squareDelaunay(0.1, 500, 3)}};
+  int within = 0, beyond = 0;
+  for (const auto& [name, surface] : surfaces) {
+    const auto m = meshes::buildMesh(
+        meshes::parseMesh(meshes::readMeshBytes(writeObj(surface, name), 1000000), 1000000), 1.0,
+        name);
+    for (int k = 0; k < 4000; ++k) {
+      const Vec3 p(0.5 * u(rng), 0.4 * u(rng), 0.4 * u(rng));
+      const Scalar reach = ur(rng);
+      Scalar d = INFINITY;
+      for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+        const auto& tri = m.triangles[t];
+        d = std::min(d, (p - meshes::closestOnTriangle(p, m.vertices[tri[0]], m.vertices[tri[1]],
+                                                       m.vertices[tri[2]], m.normals[t])
+                                 .point)
+                            .norm());
+      }
+      if (std::abs(d - reach) < 1e-12) continue; // a tie either answer may take
+      INFO(name << ": p " << p.transpose() << ", reach " << reach << ", distance " << d);
+      CHECK(meshes::surfaceWithin(m, p, reach) == (d < reach));
+      (d < reach ? within : beyond)++;
+    }
+  }
+  CHECK(within > 1000);
+  CHECK(beyond > 1000);
+}

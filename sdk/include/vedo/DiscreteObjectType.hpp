@@ -45,6 +45,14 @@ public:
   // when this is below the small body's radius plus the search margin.
   virtual Scalar surfaceDistance(const BodyStore& b, Index body, const Scalar* row,
                                  const Vec3& p) const = 0;
+  // Whether the surface comes closer to p than reach: the broad phase's
+  // question at every rebuild, for every small body near a large one. A
+  // shape with a cheaper answer than the distance (a mesh: only the
+  // triangles within reach, and the first one settles it) overrides it.
+  virtual bool surfaceWithin(const BodyStore& b, Index body, const Scalar* row, const Vec3& p,
+                             Scalar reach) const {
+    return surfaceDistance(b, body, row, p) < reach;
+  }
   // Axis-aligned bounding box, for the domain extent; infinite entries allowed.
   virtual void bounds(const BodyStore& b, Index body, const Scalar* row, Vec3& lo, Vec3& hi) const;
   // A size per body for output and glyphs (the radius for spheres).

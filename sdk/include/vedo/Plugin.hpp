@@ -14,8 +14,8 @@
 #include <exception>
 
 // 2: the registry holds measurements. 3: shapes draw their surface
-// (DiscreteObjectType::surfaceTriangles).
-#define VEDO_PLUGIN_ABI 3u
+// (DiscreteObjectType::surfaceTriangles). 4: DiscreteObjectType::surfaceWithin.
+#define VEDO_PLUGIN_ABI 4u
 
 #define VEDO_STR2(x) #x
 #define VEDO_STR(x) VEDO_STR2(x)
@@ -30,14 +30,15 @@
 
 // Evaluated in the translation unit that includes it: a plugin's fingerprint
 // records how the plugin was built, the host's how the host was built.
-#define VEDO_BUILD_FINGERPRINT                                                                                                              \
-  VEDO_COMPILER                                                                                                                             \
-      ";cxx11abi=" VEDO_STR(_GLIBCXX_USE_CXX11_ABI) ";eigen=" VEDO_STR(EIGEN_WORLD_VERSION) "." VEDO_STR(EIGEN_MAJOR_VERSION) "." VEDO_STR( \
-          EIGEN_MINOR_VERSION) ";eigen_align=" VEDO_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) ";scalar="                                            \
-                                                                                      "double;"                                             \
-                                                                                      "sizeof_"                                             \
-                                                                                      "contact"                                             \
-                                                                                      "=" VEDO_STR(VEDO_CONTACT_SIZE)
+#define VEDO_BUILD_FINGERPRINT                                                                                                          \
+  VEDO_COMPILER                                                                                                                         \
+  ";cxx11abi=" VEDO_STR(_GLIBCXX_USE_CXX11_ABI) ";eigen=" VEDO_STR(EIGEN_WORLD_VERSION) "." VEDO_STR(EIGEN_MAJOR_VERSION) "." VEDO_STR( \
+      EIGEN_MINOR_VERSION) ";eigen_align=" VEDO_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) ";scalar="                                            \
+                                                                                  "double;"                                             \
+                                                                                  "sizeof_"                                             \
+                                                                                  "contact"                                             \
+                                                                                  "=" VEDO_STR(                                         \
+                                                                                      VEDO_CONTACT_SIZE)
 
 // sizeof(Contact) as a literal so that it can sit in the fingerprint string.
 #define VEDO_CONTACT_SIZE 152
