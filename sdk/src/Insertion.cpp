@@ -191,7 +191,7 @@ std::size_t Simulation::insertDue() {
       }
       for (Index k : large) {
         const ShapeKind& sk = shapes[bodies.shape[k]];
-        if (sk.type->surfaceDistance(bodies, k, sk.table.row(bodies.shapeRow[k]), c) < rad + p.gap)
+        if (sk.type->surfaceWithin(bodies, k, sk.table.row(bodies.shapeRow[k]), c, rad + p.gap))
           return false;
       }
       return true;

@@ -79,6 +79,28 @@ TEST_CASE("plane-passage: count, mass and first passage time of falling bodies")
   CHECK(reached < tCross + every + 1e-12);
 }
 
+TEST_CASE("plane-passage: the fraction counts the bodies an insert rule brings later") {
+  // Two more beads enter at rest 0.3-0.4 m up at t = 0.1 s and have fallen
+  // through z = 0 by 0.4 s (sqrt(2 x 0.4 / g) = 0.29 s): all five are past,
+  // the fraction is 1 (of the group's whole mass), not 5/3 of the three at
+  // the start.
+  std::string y = fallingColumn(
+      1e-2, "  below: {type: plane-passage, group: beads, point: [0, 0, 0], normal: [0, 0, -1]}\n");
+  y += "insert:\n  - {model: bead, box: {lo: [10, -0.05, 0.3], hi: [10.2, 0.05, 0.4]}, count: 2, "
+       "start: 0.1, seed: 3}\n";
+  Assembly a = test::harness().assemble(y);
+  Simulation& s = *a.simulation;
+  std::vector<std::vector<double>> v;
+  s.advance(500); // 0.05 s: nothing past yet
+  sampleAll(a, v);
+  CHECK(v[0][0] == 0);
+  CHECK(v[0][2] == 0);
+  s.advance(s.totalSteps() - s.stepIndex());
+  sampleAll(a, v);
+  CHECK(v[0][0] == 5);
+  CHECK(v[0][2] == Approx(1).epsilon(1e-12));
+}
+
 TEST_CASE("plane-passage: a fraction never reached is reported as NaN") {
   Assembly a = test::harness().assemble(fallingColumn(
       1e-2,

@@ -80,15 +80,22 @@ void TriangleGrid::build(const std::vector<Vec3>& v,
   each([&](std::size_t c, Index k) { items_[fill[c]++] = k; });
 }
 
-void TriangleGrid::near(const Vec3& lo, const Vec3& hi, std::vector<Index>& out) const {
-  out.clear();
-  if (start_.empty()) return;
-  auto a = cell(lo), b = cell(hi);
+bool TriangleGrid::cellRange(const Vec3& lo, const Vec3& hi, std::array<long, 3>& a,
+                             std::array<long, 3>& b) const {
+  if (start_.empty()) return false;
+  a = cell(lo), b = cell(hi);
   for (std::size_t d = 0; d < 3; ++d) {
-    if (b[d] < 0 || a[d] >= n_[d]) return; // NaN-free: outside the grid
+    if (b[d] < 0 || a[d] >= n_[d]) return false; // NaN-free: outside the grid
     a[d] = std::max(a[d], 0L);
     b[d] = std::min(b[d], n_[d] - 1);
   }
+  return true;
+}
+
+void TriangleGrid::near(const Vec3& lo, const Vec3& hi, std::vector<Index>& out) const {
+  out.clear();
+  std::array<long, 3> a, b;
+  if (!cellRange(lo, hi, a, b)) return;
   for (long z = a[2]; z <= b[2]; ++z)
     for (long y = a[1]; y <= b[1]; ++y)
       for (long x = a[0]; x <= b[0]; ++x) {

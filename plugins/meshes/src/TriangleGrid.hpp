@@ -7,7 +7,6 @@
 #pragma once
 
 #include "vedo/Types.hpp"
-#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -23,13 +22,8 @@ public:
   // [lo, hi]; stops at the first (a triangle in several cells may be asked
   // more than once).
   template <class Pred> bool any(const Vec3& lo, const Vec3& hi, Pred pred) const {
-    if (start_.empty()) return false;
-    auto a = cell(lo), b = cell(hi);
-    for (std::size_t d = 0; d < 3; ++d) {
-      if (b[d] < 0 || a[d] >= n_[d]) return false;
-      a[d] = std::max(a[d], 0L);
-      b[d] = std::min(b[d], n_[d] - 1);
-    }
+    std::array<long, 3> a, b;
+    if (!cellRange(lo, hi, a, b)) return false;
     for (long z = a[2]; z <= b[2]; ++z)
       for (long y = a[1]; y <= b[1]; ++y)
         for (long x = a[0]; x <= b[0]; ++x) {
@@ -45,6 +39,9 @@ public:
 
 private:
   std::array<long, 3> cell(const Vec3& p) const;
+  // The cells [a, b] the box [lo, hi] touches; false if it misses the grid.
+  bool cellRange(const Vec3& lo, const Vec3& hi, std::array<long, 3>& a,
+                 std::array<long, 3>& b) const;
   Vec3 origin_ = Vec3::Zero();
   Scalar h_ = 1;
   std::array<long, 3> n_{1, 1, 1};

@@ -21,9 +21,15 @@ public:
   }
   void bind(const Simulation& sim, const SourceLoc& at) override {
     group_.bind(sim, at);
+    // The group's mass: the bodies there now and those the insert rules
+    // have still to bring (known from the start, waiting in pendingBodies).
     total_ = 0;
     for (std::size_t i = 0; i < sim.bodies.size(); ++i)
       if (sim.bodies.group[i] == group_.index) total_ += sim.bodies.mass[i];
+    for (const InsertionState& r : sim.insertions)
+      for (std::size_t k = r.inserted; k < r.rows.size(); ++k)
+        if (sim.pendingBodies.group[r.rows[k]] == group_.index)
+          total_ += sim.pendingBodies.mass[r.rows[k]];
   }
   std::vector<MeasurementColumn> columns() const override {
     return {{"count", "-"}, {"mass", "kg"}, {"mass_fraction", "-"}};
@@ -36,8 +42,9 @@ public:
         count += 1;
         mass += b.mass[i];
       }
-    // Of the group's mass at the start, so that bodies leaving the zone of
-    // interest do not raise the fraction of those left.
+    // Of the group's whole mass (at the start and to be inserted), so that
+    // bodies leaving the zone of interest do not raise the fraction of those
+    // left, nor bodies entering later push it above 1.
     const double frac = total_ > 0 ? mass / total_ : 0;
     out[0] = count;
     out[1] = mass;
