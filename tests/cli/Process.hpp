@@ -145,4 +145,29 @@ inline long long resultFrames(const std::string& path) {
   return frames;
 }
 
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// The small scenario the command-line tests run (one bead over a floor):
+// `endTime` in seconds as written, `output` the output map, `plugins` the
+// list's body. Tests that locate errors edit tokens of it: keep its lines.
+inline std::string beadOverFloor(const std::string& endTime = "2.0e-4",
+                                 const std::string& output = "{file: out.h5, every: 1.0e-4}",
+                                 const std::string& plugins = "spheres, walls, contact-laws") {
+  return "vedo: 1\nplugins: [" + plugins + "]\nsystem:\n  dt: 1.0e-5\n  end_time: " + endTime +
+         "\n  output: " + output + R"(
+models:
+  bead: {shape: sphere, radius: 1.0e-3, density: 2500, behavior: mobile, group: beads}
+  floor: {shape: plane, behavior: fixed, group: walls, density: 0}
+objects:
+  - {model: bead, position: [0, 0, 0.002]}
+  - {model: floor, position: [0, 0, 0]}
+interactions:
+  - between: [beads, walls]
+    solver: hertz-mindlin
+    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
+)";
+}
+
 } // namespace vedo::test

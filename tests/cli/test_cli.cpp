@@ -9,6 +9,7 @@
 #include <regex>
 #include <string>
 
+using vedo::test::has;
 using vedo::test::resultFrames;
 using vedo::test::TempDir;
 using vedo::test::vedoSim;
@@ -16,27 +17,7 @@ using vedo::test::vedoSim;
 namespace {
 
 // A small valid scenario; each error test changes one token of it.
-const std::string kValid = R"(vedo: 1
-plugins: [spheres, walls, contact-laws]
-system:
-  dt: 1.0e-5
-  end_time: 1.0e-3
-  output: {file: out.h5, every: 1.0e-4}
-models:
-  bead: {shape: sphere, radius: 1.0e-3, density: 2500, behavior: mobile, group: beads}
-  floor: {shape: plane, behavior: fixed, group: walls, density: 0}
-objects:
-  - {model: bead, position: [0, 0, 0.002]}
-  - {model: floor, position: [0, 0, 0]}
-interactions:
-  - between: [beads, walls]
-    solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
-)";
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+const std::string kValid = vedo::test::beadOverFloor("1.0e-3");
 
 // kValid with the first `from` after `anchor` replaced by `to`.
 std::string edit(const std::string& anchor, const std::string& from, const std::string& to) {

@@ -7,33 +7,14 @@
 
 #include <string>
 
+using vedo::test::has;
 using vedo::test::resultFrames;
 using vedo::test::TempDir;
 using vedo::test::vedoSim;
 
 namespace {
 
-const std::string kScenario = R"(vedo: 1
-plugins: [spheres, walls, contact-laws]
-system:
-  dt: 1.0e-5
-  end_time: 2.0e-4
-  output: {file: out.h5, every: 1.0e-4}
-models:
-  bead: {shape: sphere, radius: 1.0e-3, density: 2500, behavior: mobile, group: beads}
-  floor: {shape: plane, behavior: fixed, group: walls, density: 0}
-objects:
-  - {model: bead, position: [0, 0, 0.002]}
-  - {model: floor, position: [0, 0, 0]}
-interactions:
-  - between: [beads, walls]
-    solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
-)";
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+const std::string kScenario = vedo::test::beadOverFloor();
 
 } // namespace
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <sys/stat.h>
 
+using vedo::test::has;
 using vedo::test::resultFrames;
 using vedo::test::slurp;
 using vedo::test::TempDir;
@@ -17,28 +18,7 @@ using vedo::test::vedoSim;
 namespace {
 
 std::string scenario(const std::string& outputFile) {
-  return R"(vedo: 1
-plugins: [spheres, walls, contact-laws]
-system:
-  dt: 1.0e-5
-  end_time: 2.0e-4
-  output: {file: )" +
-         outputFile + R"(, every: 1.0e-4}
-models:
-  bead: {shape: sphere, radius: 1.0e-3, density: 2500, behavior: mobile, group: beads}
-  floor: {shape: plane, behavior: fixed, group: walls, density: 0}
-objects:
-  - {model: bead, position: [0, 0, 0.002]}
-  - {model: floor, position: [0, 0, 0]}
-interactions:
-  - between: [beads, walls]
-    solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
-)";
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
+  return vedo::test::beadOverFloor("2.0e-4", "{file: " + outputFile + ", every: 1.0e-4}");
 }
 
 // Both commands refuse with exit 1 and the same message.

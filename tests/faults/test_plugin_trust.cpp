@@ -12,6 +12,7 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using vedo::test::has;
 using vedo::test::resultFrames;
 using vedo::test::TempDir;
 using vedo::test::vedoSim;
@@ -22,27 +23,10 @@ const std::string kMarkerLib = std::string(VEDO_FAULT_PLUGIN_DIR) + "/vedo-marke
 const std::string kPluginDir = std::string(VEDO_BINARY_DIR) + "/lib/vedo/plugins";
 
 std::string scenario(const std::string& plugins, bool checkpoint = false) {
-  return "vedo: 1\nplugins: [" + plugins + R"(]
-system:
-  dt: 1.0e-5
-  end_time: 2.0e-4
-  output: {file: out.h5, every: 1.0e-4, checkpoint: )" +
-         (checkpoint ? "true" : "false") + R"(}
-models:
-  bead: {shape: sphere, radius: 1.0e-3, density: 2500, behavior: mobile, group: beads}
-  floor: {shape: plane, behavior: fixed, group: walls, density: 0}
-objects:
-  - {model: bead, position: [0, 0, 0.002]}
-  - {model: floor, position: [0, 0, 0]}
-interactions:
-  - between: [beads, walls]
-    solver: hertz-mindlin
-    params: {youngs_modulus: 5.0e6, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5}
-)";
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
+  return vedo::test::beadOverFloor("2.0e-4",
+                                   std::string("{file: out.h5, every: 1.0e-4, checkpoint: ") +
+                                       (checkpoint ? "true" : "false") + "}",
+                                   plugins);
 }
 
 // VEDO_TEST_MARKER for the children of this test.
