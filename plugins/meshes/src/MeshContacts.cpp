@@ -146,9 +146,9 @@ Scalar surfaceDistanceBound(const TriangleMesh& m, const Vec3& p, std::vector<In
 
 bool surfaceWithin(const TriangleMesh& m, const Vec3& p, Scalar reach) {
   if (!p.allFinite()) return true; // as surfaceDistanceBound's 0: the detector reports it
-  const Vec3 gap = (m.lo - p).cwiseMax(p - m.hi).cwiseMax(Vec3::Zero());
-  if (!(gap.squaredNorm() < reach * reach)) return false;
   const Scalar r2 = reach * reach;
+  const Vec3 gap = (m.lo - p).cwiseMax(p - m.hi).cwiseMax(Vec3::Zero());
+  if (!(gap.squaredNorm() < r2)) return false;
   const Vec3 e = Vec3::Constant(reach);
   return m.grid.any(p - e, p + e, [&](Index t) {
     const auto& tri = m.triangles[t];

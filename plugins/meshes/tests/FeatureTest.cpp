@@ -90,9 +90,9 @@ TEST_CASE("meshes: surfaceWithin says what the brute-force distance to every tri
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<Scalar> u(-1, 1), ur(0.001, 0.2);
   const std::vector<std::pair<std::string, Surface>> surfaces = {
-      {"sbox.obj", box(Vec3(0.3, 0.2, 0.1))},
-      {"stube.obj", tube(0.1, 0.2, 24, 0.0)},
-      {"sdelaunay.obj", squareDelaunay(0.1, 500, 3)}};
+      {"within-box.obj", box(Vec3(0.3, 0.2, 0.1))},
+      {"within-tube.obj", tube(0.1, 0.2, 24, 0.0)},
+      {"within-delaunay.obj", squareDelaunay(0.1, 500, 3)}};
   int within = 0, beyond = 0;
   for (const auto& [name, surface] : surfaces) {
     const auto m = meshes::buildMesh(
