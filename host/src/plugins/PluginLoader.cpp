@@ -18,10 +18,13 @@ namespace fs = std::filesystem;
 namespace vedo::host {
 
 namespace {
-// The no-unload registry: libraries live until the process ends.
+// The no-unload registry: libraries live until the process ends, and past
+// every static destructor. A static vector would be destroyed before a
+// static Registry built earlier (a fuzz target's, a test fixture's), and
+// that Registry's factories would then be destroyed in unmapped code.
 std::vector<std::shared_ptr<boost::dll::shared_library>>& keepAlive() {
-  static std::vector<std::shared_ptr<boost::dll::shared_library>> libs;
-  return libs;
+  static auto* libs = new std::vector<std::shared_ptr<boost::dll::shared_library>>;
+  return *libs;
 }
 
 template <class L>
