@@ -8,10 +8,12 @@
 # * Hamaker constant A = 3.67e-20 J: alpha-Al2O3 / water / alpha-Al2O3 from
 #   Lifshitz theory, L. Bergstrom, Adv. Colloid Interface Sci. 70 (1997) 125,
 #   Table 4 (values in the literature range from 3.67e-20 to about 5e-20 J).
-# * Ionic strength 1 mM (1:1 electrolyte, e.g. KCl or HNO3 for pH control):
-#   Debye length 9.6 nm. Chosen so that 56, 52 and 34 mV give a repulsive
-#   barrier at the 4 nm cut-off (>= 100 kT) and 4 mV none, as in the paper's
-#   Fig. 20; the paper does not state it.
+# * Ionic strength 0.1 mM (1:1 electrolyte, e.g. the HNO3 of a slip at pH 4):
+#   Debye length 30.4 nm, so that the double layer acts "at the long range"
+#   as the paper says (it does not state the ionic strength): 56, 52 and
+#   34 mV have energy barriers of 435, 370 and 142 kT, 4 mV none, and the
+#   stabilised particles stay apart in the suspension. docs/colloids.md
+#   gives the choice, and 1 mM (Debye length 9.6 nm) for comparison.
 # * Water at 25 C: viscosity 8.9e-4 Pa s, relative permittivity 78.5,
 #   density 997 kg/m^3 (CRC Handbook of Chemistry and Physics).
 # * Al2O3 density 3970 kg/m^3, Poisson's ratio 0.22 (Munro, J. Am. Ceram.
@@ -25,8 +27,8 @@
 # * Work of adhesion W = A / (12 pi D0^2) = 0.036 J/m^2 with Israelachvili's
 #   contact separation D0 = 0.165 nm (Intermolecular and Surface Forces, 3rd
 #   ed., section 13.6), i.e. consistent with the Hamaker constant.
-# * JKR replaces DLVO below h_c = 4 nm (the paper); DLVO acts to 60 nm
-#   (6 Debye lengths, where it is below 3 % of the centrifugal force on one
+# * JKR replaces DLVO below h_c = 4 nm (the paper); DLVO acts to 182 nm
+#   (6 Debye lengths, where it is 3 % of the centrifugal force on one
 #   particle), shifted to vanish there.
 # The sphere-sphere detector (spheres plugin) reports every pair within the
 # solver's influence range (its maxGap), so no other detector is needed.
@@ -63,9 +65,9 @@ objects:
 interactions:
   - between: [particles, particles]
     solver: dlvo-jkr
-    params: {hamaker: 3.67e-20, zeta_potential: 0.056, ionic_strength: 1.0e-3, temperature: 298.15,
+    params: {hamaker: 3.67e-20, zeta_potential: 0.056, ionic_strength: 1.0e-4, temperature: 298.15,
              relative_permittivity: 78.5, youngs_modulus: 3.8e8, poisson_ratio: 0.22,
-             work_of_adhesion: 0.036, cutoff_gap: 4.0e-9, range: 6.0e-8, damping: 0.3}
+             work_of_adhesion: 0.036, cutoff_gap: 4.0e-9, range: 1.82e-7, damping: 0.3}
   - between: [particles, walls]
     solver: hertz-mindlin
     params: {youngs_modulus: 3.8e8, poisson_ratio: 0.22, restitution: 0.3, friction: 0}
@@ -73,5 +75,9 @@ interactions:
 # thickness, the mean distance from the centrifugal wall at x = 0) and
 # cluster statistics, stored under /measurements and printed after the run.
 measurements:
-  sediment: {type: colloid-sediment, group: particles, wall_point: [0, 0, 0], direction: [-1, 0, 0]}
+# A sediment link is a surface gap below 60 nm: two Debye lengths, shorter
+# than the DLVO range, so the suspension (gaps 50-200 nm, held apart by the
+# double layer) does not percolate to the wall through links.
+  sediment: {type: colloid-sediment, group: particles, wall_point: [0, 0, 0], direction: [-1, 0, 0],
+             link_gap: 6.0e-8}
   clusters: {type: colloid-clusters, group: particles}

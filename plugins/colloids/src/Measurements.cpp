@@ -84,6 +84,7 @@ public:
       packing = area / (thickness * (latHi - latLo));
     }
     if (std::isnan(t50_) && fraction >= 0.5) t50_ = sim.time();
+    if (std::isnan(t90_) && fraction >= 0.9) t90_ = sim.time();
     out[0] = last_[0] = fraction;
     out[1] = last_[1] = packing;
     out[2] = last_[2] = thickness;
@@ -92,6 +93,7 @@ public:
   std::vector<SummaryValue> summary() const override {
     return {{"fraction", last_[0], "-"},
             {"t50", t50_, "s"},
+            {"t90", t90_, "s"},
             {"packing", last_[1], "-"},
             {"thickness", last_[2], "m"},
             {"mean_distance", last_[3], "m"}};
@@ -104,7 +106,7 @@ private:
   int normal_;
   std::vector<Vec3> x_;
   std::vector<Scalar> r_;
-  double t50_ = kNaN;
+  double t50_ = kNaN, t90_ = kNaN;
   std::array<double, 4> last_{kNaN, kNaN, kNaN, kNaN};
 };
 
@@ -151,7 +153,8 @@ void registerMeasurements(Registrar& r) {
       "links of surface gap < link_gap, the sediment's packing (disc area over thickness x "
       "width, in the plane), its thickness (95th percentile) and the mean surface distance of "
       "all the group's spheres from the wall (how far the suspension has settled); summary: "
-      "final values and t50, the first output time with half the spheres in the sediment",
+      "final values, t50 and t90, the first output times with half and with 90 % of the spheres "
+      "in the sediment (NaN: not reached)",
       {requiredText("group", "the group measured"),
        vectorParam("wall_point", "m", Vec3::Zero(), "a point on the wall the sediment forms on"),
        vectorParam("direction", "-", Vec3(-1, 0, 0),
