@@ -91,12 +91,9 @@ public:
     out[3] = last_[3] = x_.empty() ? kNaN : distance / double(x_.size());
   }
   std::vector<SummaryValue> summary() const override {
-    return {{"fraction", last_[0], "-"},
-            {"t50", t50_, "s"},
-            {"t90", t90_, "s"},
-            {"packing", last_[1], "-"},
-            {"thickness", last_[2], "m"},
-            {"mean_distance", last_[3], "m"}};
+    return {{"fraction", last_[0], "-"},  {"t50", t50_, "s"},
+            {"t90", t90_, "s"},           {"packing", last_[1], "-"},
+            {"thickness", last_[2], "m"}, {"mean_distance", last_[3], "m"}};
   }
 
 private:

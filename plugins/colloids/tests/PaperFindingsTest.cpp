@@ -102,8 +102,8 @@ Outcome run(double zeta, int fillSeed, int systemSeed) {
       }
   };
   gather();
-  std::vector<std::uint8_t> wasIn = colloids::structure::sediment(x, r, Vec3::Zero(),
-                                                                  Vec3(-1, 0, 0), 6e-8);
+  std::vector<std::uint8_t> wasIn =
+      colloids::structure::sediment(x, r, Vec3::Zero(), Vec3(-1, 0, 0), 6e-8);
   std::vector<std::uint32_t> clusterSize(x.size());
   Outcome out;
   int aggregated = 0;
@@ -111,8 +111,8 @@ Outcome run(double zeta, int fillSeed, int systemSeed) {
   const std::uint64_t every = s.outputInterval();
   while (true) {
     // Cluster sizes now, for the particles that join at the next output.
-    const auto root = colloids::structure::components(
-        x.size(), colloids::structure::neighbourPairs(x, r, 4e-9));
+    const auto root =
+        colloids::structure::components(x.size(), colloids::structure::neighbourPairs(x, r, 4e-9));
     std::fill(clusterSize.begin(), clusterSize.end(), 0u);
     for (auto k : root) ++clusterSize[k];
     sed.sample(s, v);
