@@ -12,6 +12,22 @@ target_compile_definitions(vedo-host PUBLIC
   VEDO_VERSION="${PROJECT_VERSION}")
 target_compile_options(vedo-host PRIVATE ${VEDO_WARNINGS} ${VEDO_OPT_FLAGS})
 
+# `vedo-sim view`: the page template is compiled in; three.js comes from
+# Debian's libjs-three at run time (the installed package depends on it).
+set(_viewer_template ${CMAKE_CURRENT_SOURCE_DIR}/src/view/page.html)
+set(_viewer_inc ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerTemplate.inc)
+add_custom_command(OUTPUT ${_viewer_inc}
+  COMMAND ${CMAKE_COMMAND} -DIN=${_viewer_template} -DOUT=${_viewer_inc}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedText.cmake
+  DEPENDS ${_viewer_template} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedText.cmake
+  COMMENT "Embedding the viewer page")
+target_sources(vedo-host PRIVATE ${_viewer_inc})
+target_include_directories(vedo-host PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(VEDO_THREE_DIR /usr/share/javascript/three CACHE PATH "three.js (Debian: libjs-three)")
+target_compile_definitions(vedo-host PRIVATE
+  VEDO_THREE_JS="${VEDO_THREE_DIR}/build/three.min.js"
+  VEDO_ORBIT_CONTROLS_JS="${VEDO_THREE_DIR}/examples/js/controls/OrbitControls.js")
+
 add_executable(vedo-sim src/main.cpp)
 target_link_libraries(vedo-sim PRIVATE vedo-host)
 target_compile_options(vedo-sim PRIVATE ${VEDO_WARNINGS} ${VEDO_OPT_FLAGS})

@@ -51,3 +51,6 @@ set_tests_properties(package PROPERTIES TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SER
 # (skipped without ParaView).
 add_test(NAME paraview-scenarios COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/paraview_scenarios.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:vedo-sim>)
 set_tests_properties(paraview-scenarios PROPERTIES TIMEOUT 3600 SKIP_RETURN_CODE 77)
+# vedo-sim view in headless Chromium (skipped without it; .ci/run installs it).
+add_test(NAME view-chromium COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/view_chromium.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:vedo-sim>)
+set_tests_properties(view-chromium PROPERTIES TIMEOUT 3600 SKIP_RETURN_CODE 77)

@@ -21,9 +21,12 @@ const char* kUsage =
     "       vedo-sim check [options] SCENARIO.yaml   validate a scenario without running it\n"
     "       vedo-sim plugins [options] [NAME]        list plugins (or plugin NAME), what they\n"
     "                                                register, parameters\n"
+    "       vedo-sim view [options] RESULT.h5        a self-contained HTML page of a result\n"
+    "                                                (three.js; for a look without ParaView)\n"
     "options (--opt=value works too; each at most once, but --plugin-path):\n"
     "  --plugin-path DIR     look for plugins in DIR first (repeatable)\n"
-    "  -o, --output FILE     result file (overrides system.output.file)\n"
+    "  -o, --output FILE     result file (overrides system.output.file); view: the page\n"
+    "                        (default RESULT.html)\n"
     "  --overwrite           replace an existing result file and its .xmf sidecars\n"
     "                        (without it, run and check refuse an existing output)\n"
     "  --allow-plugin-paths  check: load plugins the scenario names by path (that runs\n"
@@ -34,6 +37,8 @@ const char* kUsage =
     "  --restart FILE        continue the run of FILE (written with output: {checkpoint: true});\n"
     "                        the output defaults to <FILE>-restart.h5\n"
     "  --restart-frame K     restart from frame K of FILE instead of its last restart point\n"
+    "  --colour FIELD        view: colour the bodies by speed (default), radius or group\n"
+    "  --frames N            view: at most N frames, spread over the run (default 200)\n"
     "environment: VEDO_PLUGIN_PATH (colon-separated folders), OMP_NUM_THREADS\n";
 
 // The kernel remakes its body, pair and history arrays at every neighbour
@@ -81,6 +86,7 @@ int main(int argc, char** argv) {
     } else if (a == "-q") {
       a = "--quiet";
     }
+    if (a == "--color") a = "--colour";
     auto value = [&](const char* what) -> std::string {
       if (hasInline) {
         if (inlineValue.empty()) throw std::runtime_error(a + "= needs " + what);
@@ -125,6 +131,14 @@ int main(int argc, char** argv) {
         o.restartFrame = std::strtoll(frame.c_str(), &end, 10);
         if (frame.empty() || *end != '\0' || o.restartFrame < 0)
           return usage("--restart-frame takes a frame number >= 0, not '" + frame + "'");
+      } else if (a == "--colour") {
+        o.colour = value("speed, radius or group");
+      } else if (a == "--frames") {
+        const std::string n = value("a number of frames");
+        char* end = nullptr;
+        o.frames = std::strtoll(n.c_str(), &end, 10);
+        if (n.empty() || *end != '\0' || o.frames < 1 || o.frames > 100000)
+          return usage("--frames takes a number of frames from 1 to 100000, not '" + n + "'");
       } else if (a == "--overwrite") {
         o.overwrite = true;
       } else if (a == "--allow-plugin-paths") {
@@ -146,9 +160,16 @@ int main(int argc, char** argv) {
   }
   try {
     if (o.command == "plugins") return pluginsCommand(o);
+    if (o.command == "view") {
+      if (o.scenario.empty()) return usage("view needs a result file (RESULT.h5)");
+      if (!o.restart.empty()) return usage("--restart goes with run, not view");
+      return viewCommand(o);
+    }
+    if (seen.count("--colour") || seen.count("--frames"))
+      return usage("--colour and --frames go with view");
     if (o.command != "run" && o.command != "check")
       return usage("unknown command '" + o.command + "'; " +
-                   vedo::suggest(o.command, {"run", "check", "plugins"}));
+                   vedo::suggest(o.command, {"run", "check", "plugins", "view"}));
     if (!o.restart.empty() && (o.command != "run" || !o.scenario.empty()))
       return usage("--restart goes with run and no scenario file (the file holds its scenario)");
     if (o.restart.empty() && o.restartFrame >= 0) return usage("--restart-frame needs --restart");

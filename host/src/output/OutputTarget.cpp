@@ -29,6 +29,10 @@ std::vector<std::string> outputFiles(const std::string& path) {
   return {path, xmf, contacts, path + ".partial", xmf + ".tmp", contacts + ".tmp"};
 }
 
+std::string singleTemporary(const std::string& path) {
+  return path + ".tmp";
+}
+
 namespace {
 
 const char* kindOf(const struct stat& s) {
@@ -59,10 +63,12 @@ void checkOutputTarget(const OutputTarget& t) {
     struct stat s {};
     if (!in.empty() && ::stat(in.c_str(), &s) == 0) inputs.push_back({in, s});
   }
-  const auto files = outputFiles(t.path);
+  const bool result = t.kind == OutputTarget::Kind::Result;
+  const auto files =
+      result ? outputFiles(t.path) : std::vector<std::string>{t.path, singleTemporary(t.path)};
   for (std::size_t k = 0; k < files.size(); ++k) {
     const std::string& f = files[k];
-    const bool temporary = k >= 3;
+    const bool temporary = k >= (result ? 3u : 1u);
     struct stat ls {
     }, s{};
     if (::lstat(f.c_str(), &ls) != 0) continue; // not there: fine
@@ -72,7 +78,7 @@ void checkOutputTarget(const OutputTarget& t) {
       for (const auto& [name, in] : inputs)
         if (in.st_dev == s.st_dev && in.st_ino == s.st_ino)
           fail("the output '" + f + "' is the run's input '" + name +
-               "'; choose another output file (system.output.file or --output)");
+               "'; choose another output file (" + t.hint + ")");
     // A temporary of ours left by a killed run is replaced (a link is
     // removed, not followed); anything else under that name is refused.
     if (temporary) {
@@ -87,8 +93,8 @@ void checkOutputTarget(const OutputTarget& t) {
       fail("the output '" + f + "' is " + kindOf(ls) + "; the output must be a regular file");
     if (!t.overwrite)
       fail("the output '" + f +
-           "' exists; give --overwrite to replace it, or choose another output file "
-           "(system.output.file or --output)");
+           "' exists; give --overwrite to replace it, or choose another output file (" + t.hint +
+           ")");
   }
 }
 
@@ -124,6 +130,35 @@ void renameInto(const std::string& from, const std::string& to, bool replace) {
   // A file system without the flag: a hard link never replaces either.
   if (::link(from.c_str(), to.c_str()) != 0) fail(errno);
   ::unlink(from.c_str());
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text, bool replace) {
+  const std::string tmp = singleTemporary(path);
+  removeStaleTemporary(tmp);
+  const auto fail = [&](const char* what) {
+    const std::string msg = std::string(what) + " " + tmp + ": " + std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(msg);
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create " + tmp + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t k = ::write(fd, text.data() + done, text.size() - done);
+    if (k < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      fail("cannot write");
+    }
+    done += std::size_t(k);
+  }
+  if (::close(fd) != 0) fail("cannot close");
+  try {
+    renameInto(tmp, path, replace);
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
 }
 
 } // namespace vedo::host

@@ -17,6 +17,10 @@ struct OutputTarget {
   bool overwrite = false;          // --overwrite: existing regular files may be replaced
   std::vector<std::string> inputs; // files the run reads: never written, even with overwrite
   SourceLoc where;                 // where the name comes from (output.file, or --output)
+  // A result (the .h5, its sidecars and their temporaries) or a single file
+  // written through one temporary (a page of `vedo-sim view`).
+  enum class Kind { Result, Single } kind = Kind::Result;
+  std::string hint = "system.output.file or --output"; // how to choose another name
 };
 
 // <base>.xmf and <base>-contacts.xmf beside `path` (the XDMF sidecars).
@@ -24,6 +28,9 @@ std::string sidecarPath(const std::string& path, const std::string& suffix = "")
 
 // The result file, its two sidecars and the temporaries they are built in.
 std::vector<std::string> outputFiles(const std::string& path);
+
+// The temporary a single output file is built in before it is renamed.
+std::string singleTemporary(const std::string& path);
 
 // Throws InputError at t.where when the run may not write its files: the
 // folder is missing or not writable, a file exists (without overwrite), is
@@ -40,5 +47,10 @@ void removeStaleTemporary(const std::string& path);
 // With replace, `to` may be an existing regular file (or a link, which is
 // replaced itself), never anything else. Throws std::runtime_error.
 void renameInto(const std::string& from, const std::string& to, bool replace);
+
+// Writes `text` to `path` through a temporary beside it and a rename, so a
+// reader (or a crash) sees either the old file or the new one, never half.
+// Without replace an existing `path` is left alone and the call throws.
+void writeFileAtomically(const std::string& path, const std::string& text, bool replace = true);
 
 } // namespace vedo::host

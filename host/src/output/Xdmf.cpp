@@ -208,33 +208,4 @@ std::string xdmfContactsText(const std::string& h5Name, std::uint64_t lineNodes,
   return std::move(x.out);
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text, bool replace) {
-  const std::string tmp = path + ".tmp";
-  removeStaleTemporary(tmp);
-  const auto fail = [&](const char* what) {
-    const std::string msg = std::string(what) + " " + tmp + ": " + std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(msg);
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot create " + tmp + ": " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t k = ::write(fd, text.data() + done, text.size() - done);
-    if (k < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      fail("cannot write");
-    }
-    done += std::size_t(k);
-  }
-  if (::close(fd) != 0) fail("cannot close");
-  try {
-    renameInto(tmp, path, replace);
-  } catch (...) {
-    ::unlink(tmp.c_str());
-    throw;
-  }
-}
-
 } // namespace vedo::host

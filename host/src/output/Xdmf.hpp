@@ -47,9 +47,4 @@ std::string xdmfText(const std::string& h5Name, std::uint64_t bodies,
 std::string xdmfContactsText(const std::string& h5Name, std::uint64_t lineNodes,
                              std::uint64_t contacts, const std::vector<XdmfFrame>& frames);
 
-// Writes `text` to `path` through a temporary beside it and a rename, so a
-// reader (or a crash) sees either the old file or the new one, never half.
-// Without replace an existing `path` is left alone and the call throws.
-void writeFileAtomically(const std::string& path, const std::string& text, bool replace = true);
-
 } // namespace vedo::host

@@ -18,6 +18,8 @@ struct Options {
   long long restartFrame = -1;          // its frame; -1: the last restart point
   bool overwrite = false;               // replace an existing result file and its sidecars
   bool allowPluginPaths = false;        // check: load plugins a scenario names by path
+  std::string colour = "speed";         // view: the field the bodies are coloured by
+  long long frames = 200;               // view: at most this many frames in the page
 };
 
 // Exit codes.
@@ -30,5 +32,6 @@ constexpr int kExitInterrupted = 130;
 int runCommand(const Options& o);
 int checkCommand(const Options& o);
 int pluginsCommand(const Options& o);
+int viewCommand(const Options& o); // run/ViewCommand.cpp
 
 } // namespace vedo::host

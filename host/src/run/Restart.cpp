@@ -1,6 +1,6 @@
 #include "run/Restart.hpp"
 
-#include "output/H5File.hpp"
+#include "output/ResultReader.hpp"
 #include "vedo/Error.hpp"
 #include "vedo/Simulation.hpp"
 
@@ -13,108 +13,6 @@
 namespace vedo::host {
 
 namespace {
-
-// A result file is data someone may have sent: every dataset is checked for
-// type, rank and extent against the scenario before a value is read, every
-// value read is checked before it is used, and nothing is allocated from a
-// count that the dataset's own extent does not bound.
-
-[[noreturn]] void bad(const std::string& path, const std::string& why) {
-  throw InputError(SourceLoc{path, 0, 0}, "cannot restart from this file: " + why);
-}
-
-h5::File openResult(const std::string& path) {
-  try {
-    return h5::File::open(path);
-  } catch (const std::exception& e) {
-    bad(path, std::string("not a readable HDF5 file (") + e.what() + ")");
-  }
-}
-
-std::string shapeText(const std::vector<hsize_t>& d) {
-  std::ostringstream s;
-  s << "[";
-  for (std::size_t k = 0; k < d.size(); ++k) s << (k ? ", " : "") << d[k];
-  s << "]";
-  return s.str();
-}
-
-enum class Kind { Real, Unsigned };
-
-// A dataset `name` of `where` (a group path, for messages) of the given kind,
-// whose extents past the first are exactly `item`, and whose first extent is
-// at least `minRows` (`item` empty and minRows 0: any 1-D extent).
-h5::Dataset need(const std::string& path, const h5::Location& g, const std::string& where,
-                 const std::string& name, Kind kind, const std::vector<hsize_t>& item,
-                 hsize_t minRows) {
-  const std::string full = where + "/" + name;
-  if (!g.exists(name)) bad(path, "dataset " + full + " is missing");
-  h5::Dataset d;
-  try {
-    d = g.openDataset(name);
-  } catch (const std::exception&) {
-    bad(path, full + " is not a dataset");
-  }
-  const hid_t type = H5Dget_type(d.id());
-  if (type < 0) bad(path, "dataset " + full + " has no readable type");
-  const H5T_class_t cls = H5Tget_class(type);
-  const H5T_sign_t sign = cls == H5T_INTEGER ? H5Tget_sign(type) : H5T_SGN_ERROR;
-  const std::size_t size = H5Tget_size(type);
-  H5Tclose(type);
-  if (kind == Kind::Real && !(cls == H5T_FLOAT && size == 8))
-    bad(path, "dataset " + full + " must hold 64-bit floating-point numbers");
-  if (kind == Kind::Unsigned && !(cls == H5T_INTEGER && sign == H5T_SGN_NONE && size == 8))
-    bad(path, "dataset " + full + " must hold unsigned 64-bit integers");
-  std::vector<hsize_t> dims;
-  try {
-    dims = d.dims();
-  } catch (const std::exception&) {
-    bad(path, "dataset " + full + " has no readable shape");
-  }
-  std::vector<std::string> want{minRows > 0 ? ">= " + std::to_string(minRows) : "any"};
-  for (hsize_t k : item) want.push_back(std::to_string(k));
-  std::string wantText = "[";
-  for (std::size_t k = 0; k < want.size(); ++k) wantText += (k ? ", " : "") + want[k];
-  wantText += "]";
-  bool ok = dims.size() == item.size() + 1 && dims[0] >= minRows;
-  for (std::size_t k = 0; ok && k < item.size(); ++k) ok = dims[k + 1] == item[k];
-  if (!ok)
-    bad(path,
-        "dataset " + full + " has shape " + shapeText(dims) + "; the scenario needs " + wantText);
-  return d;
-}
-
-template <class T>
-std::vector<T> readRows(const std::string& path, const h5::Dataset& d, const std::string& full,
-                        hsize_t first, hsize_t count) {
-  try {
-    return d.readRows<T>(first, count);
-  } catch (const std::bad_alloc&) {
-    bad(path, "dataset " + full + ": not enough memory for " + std::to_string(count) + " rows");
-  } catch (const std::exception& e) {
-    bad(path, "dataset " + full + " cannot be read (" + e.what() + ")");
-  }
-}
-
-std::string stringAttr(const std::string& path, const h5::Object& o, const std::string& where,
-                       const std::string& name) {
-  if (!o.hasAttribute(name)) bad(path, where + " has no attribute '" + name + "'");
-  try {
-    return o.stringAttribute(name);
-  } catch (const std::exception&) {
-    bad(path, "attribute '" + name + "' of " + where + " is not a string");
-  }
-}
-
-h5::Group group(const std::string& path, const h5::Location& g, const std::string& where,
-                const std::string& name) {
-  if (!g.exists(name)) bad(path, "group " + where + "/" + name + " is missing");
-  try {
-    return g.openGroup(name);
-  } catch (const std::exception&) {
-    bad(path, where + "/" + name + " is not a group");
-  }
-}
 
 Vec3 row3(const std::vector<double>& a, std::size_t r) {
   return Vec3(a[3 * r], a[3 * r + 1], a[3 * r + 2]);
@@ -133,7 +31,7 @@ bool allNaN(const double* v, std::size_t n) {
 }
 
 // A counter stored as a double that must be a whole number in [0, 2^53].
-std::uint64_t wholeCounter(const std::string& path, double v, const char* name) {
+std::uint64_t wholeCounter(const ResultSource& path, double v, const char* name) {
   if (!(v >= 0 && v <= 9007199254740992.0) || v != std::floor(v))
     bad(path, std::string("/checkpoint/counters: '") + name +
                   "' must be a whole number in [0, 2^53], not " + std::to_string(v));
@@ -142,7 +40,8 @@ std::uint64_t wholeCounter(const std::string& path, double v, const char* name) 
 
 } // namespace
 
-RestartSource readRestartSource(const std::string& path) {
+RestartSource readRestartSource(const std::string& file) {
+  const ResultSource path{file, "cannot restart from this file"};
   h5::File f = openResult(path);
   if (!f.exists("meta")) bad(path, "no /meta group (not a vedo-sim result file)");
   h5::Group meta = group(path, f, "", "meta");
@@ -152,7 +51,8 @@ RestartSource readRestartSource(const std::string& path) {
           stringAttr(path, meta, "/meta", "scenario_file")};
 }
 
-std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& path, long long frame) {
+std::uint64_t restoreCheckpoint(Simulation& sim, const std::string& file, long long frame) {
+  const ResultSource path{file, "cannot restart from this file"};
   h5::File f = openResult(path);
   if (!f.exists("checkpoint"))
     bad(path, "it holds no checkpoints (write them with system.output: {checkpoint: true})");
