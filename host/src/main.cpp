@@ -4,8 +4,10 @@
 
 #include "vedo/Error.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <new>
 #include <set>
 #include <string>
@@ -53,6 +55,17 @@ void keepFreedMemory() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's upper limit on 64-bit systems
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
+}
+
+// `text` as a whole number in [lo, hi], all of it (no sign games, no tail).
+bool wholeNumber(const std::string& text, long long lo, long long hi, long long& out) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0' || v < lo || v > hi) return false;
+  out = v;
+  return true;
 }
 
 int usage(const std::string& why) {
@@ -127,17 +140,13 @@ int main(int argc, char** argv) {
         o.restart = value("a result file");
       } else if (a == "--restart-frame") {
         const std::string frame = value("a frame number");
-        char* end = nullptr;
-        o.restartFrame = std::strtoll(frame.c_str(), &end, 10);
-        if (frame.empty() || *end != '\0' || o.restartFrame < 0)
+        if (!wholeNumber(frame, 0, std::numeric_limits<long long>::max(), o.restartFrame))
           return usage("--restart-frame takes a frame number >= 0, not '" + frame + "'");
       } else if (a == "--colour") {
         o.colour = value("speed, radius or group");
       } else if (a == "--frames") {
         const std::string n = value("a number of frames");
-        char* end = nullptr;
-        o.frames = std::strtoll(n.c_str(), &end, 10);
-        if (n.empty() || *end != '\0' || o.frames < 1 || o.frames > 100000)
+        if (!wholeNumber(n, 1, 100000, o.frames))
           return usage("--frames takes a number of frames from 1 to 100000, not '" + n + "'");
       } else if (a == "--overwrite") {
         o.overwrite = true;

@@ -26,17 +26,25 @@ std::string shapeText(const std::vector<hsize_t>& d) {
   return s.str();
 }
 
+namespace {
+
+h5::Dataset openDataset(const ResultSource& src, const h5::Location& g, const std::string& full,
+                        const std::string& name) {
+  if (!g.exists(name)) bad(src, "dataset " + full + " is missing");
+  try {
+    return g.openDataset(name);
+  } catch (const std::exception&) {
+    bad(src, full + " is not a dataset");
+  }
+}
+
+} // namespace
+
 h5::Dataset need(const ResultSource& src, const h5::Location& g, const std::string& where,
                  const std::string& name, Kind kind, const std::vector<hsize_t>& item,
                  hsize_t minRows) {
   const std::string full = where + "/" + name;
-  if (!g.exists(name)) bad(src, "dataset " + full + " is missing");
-  h5::Dataset d;
-  try {
-    d = g.openDataset(name);
-  } catch (const std::exception&) {
-    bad(src, full + " is not a dataset");
-  }
+  h5::Dataset d = openDataset(src, g, full, name);
   const hid_t type = H5Dget_type(d.id());
   if (type < 0) bad(src, "dataset " + full + " has no readable type");
   const H5T_class_t cls = H5Tget_class(type);
@@ -94,13 +102,7 @@ std::vector<std::string> readNames(const ResultSource& src, const h5::Location& 
                                    const std::string& where, const std::string& name,
                                    hsize_t maxEntries) {
   const std::string full = where + "/" + name;
-  if (!g.exists(name)) bad(src, "dataset " + full + " is missing");
-  h5::Dataset d;
-  try {
-    d = g.openDataset(name);
-  } catch (const std::exception&) {
-    bad(src, full + " is not a dataset");
-  }
+  h5::Dataset d = openDataset(src, g, full, name);
   const hid_t type = H5Dget_type(d.id());
   const bool isString = type >= 0 && H5Tget_class(type) == H5T_STRING;
   if (type >= 0) H5Tclose(type);
