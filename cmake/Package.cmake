@@ -3,7 +3,7 @@
 # is relocatable: vedo-sim finds its plugins and libvedo-sdk relative to its
 # own location (/proc/self/exe, $ORIGIN RPATHs), the Python tools beside
 # themselves; nothing refers to the build or source tree.
-install(PROGRAMS tools/vedo-plot tools/colloids-analysis tools/sieve-analysis
+install(PROGRAMS tools/vedo-plot tools/vedo-render tools/colloids-analysis tools/sieve-analysis
   tools/concrete-analysis/concrete-analysis DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES tools/concrete-analysis/make_scenarios.py
   DESTINATION ${CMAKE_INSTALL_DATADIR}/vedo/tools)

@@ -4,7 +4,12 @@ for a few steps (end_time cut to 3 dt, contacts written), and pvpython opens
 the result's sidecars: the points with the orientation quaternion and the
 group / model / shape name tables (pvpython_check.py), and the contact lines,
 none of which may end at the reference point of a wall (a fixed plane, plate,
-cylinder or sieve; pvpython_contacts_check.py).
+cylinder or sieve; pvpython_contacts_check.py). The quick start and the
+colloids (a 3D container, a flat packing) are also rendered with
+tools/vedo-render (under xvfb-run, when it is there): the picture must show
+bodies in the colormap's colours, which the white background and the grey
+walls have not. When no X server comes up in six attempts (seen on a
+loaded machine), the render is reported as not checked.
 
 Usage: paraview_scenarios.py SOURCE_DIR VEDO_SIM. Exits 77 (skip) without
 pvpython.
@@ -19,6 +24,7 @@ import sys
 import tempfile
 
 import h5py
+import matplotlib.image
 import numpy as np
 
 src, sim = sys.argv[1], sys.argv[2]
@@ -26,6 +32,11 @@ pvpython = shutil.which("pvpython")
 if not pvpython:
     print("skip: needs pvpython (Debian: paraview)")
     sys.exit(77)
+xvfb = shutil.which("xvfb-run")
+# Rendered with tools/vedo-render: a 3D container and a flat packing (each
+# render costs ParaView's start-up and an X server's; every other scenario
+# renders the same way).
+RENDERED = {"quickstart", "colloids"}
 WALLS = {"plane", "plate", "cylinder", "rounded-plate", "plate-with-hole", "sieve", "mesh"}
 failures = []
 
@@ -78,6 +89,31 @@ with tempfile.TemporaryDirectory() as work:
             r = subprocess.run(check, capture_output=True, text=True)
             if r.returncode != 0:
                 failures.append("%s: contacts: %s" % (name, r.stdout.strip() + r.stderr.strip()))
+        if xvfb and name in RENDERED:
+            png = os.path.join(run, "r.png")
+            for attempt in range(6):
+                # A server number of our own per attempt: two `xvfb-run -a` at
+                # once can pick the same, and a loaded machine can lose one.
+                display = 200 + (os.getpid() * 7 + len(failures) * 31 + attempt * 101) % 700
+                # -w 8: time for Xvfb to come up on a loaded machine (the default 3 s is not).
+                r = subprocess.run([xvfb, "-n", str(display), "-w", "8", "-s", "-screen 0 1280x1024x24",
+                                    pvpython, os.path.join(src, "tools", "vedo-render"),
+                                    os.path.join(run, "r.xmf"), png, "--size", "640x480"],
+                                   capture_output=True, text=True)
+                if "bad X server connection" not in r.stderr:
+                    break
+            if "bad X server connection" in r.stderr:
+                print("%s: rendering not checked: no X server came up in 6 attempts" % name)
+            elif r.returncode != 0 or not os.path.exists(png):
+                failures.append("%s: vedo-render exited %d: %s" % (
+                    name, r.returncode, r.stderr.strip()[-400:]))
+            else:
+                img = matplotlib.image.imread(png)[..., :3] * 255
+                body = img[:, : int(0.8 * img.shape[1])]  # not the colour bar
+                coloured = int(((body.max(axis=2) - body.min(axis=2)) > 40).sum())
+                if coloured < 50:
+                    failures.append("%s: the rendering shows no bodies (%d coloured pixels)" % (
+                        name, coloured))
         print("%-22s %6d bodies, %2d walls, %5d contacts: %s" % (
             name, n, len(walls), contacts, "FAIL" if failures and failures[-1].startswith(name)
             else "ok"))
