@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 using namespace vedo;
 
@@ -98,7 +99,9 @@ TEST_CASE("relaxation: without it the same fill stops at its first step") {
 
 TEST_CASE("relaxation: vedo-sim reports it in the run summary") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "vedo-test-relax";
+  // Per process: another build tree may run this test at the same time.
+  const fs::path dir =
+      fs::temp_directory_path() / ("vedo-test-relax-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::string yaml = fill(true);
   yaml.replace(yaml.find("end_time: 1"), 11, "end_time: 0.001");

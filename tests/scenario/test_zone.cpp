@@ -11,6 +11,7 @@
 #include <fstream>
 #include <hdf5.h>
 #include <sstream>
+#include <unistd.h>
 #include <vector>
 
 using namespace vedo;
@@ -190,7 +191,8 @@ std::vector<double> readDoubles(hid_t f, const char* path) {
 // it per frame (/series/removed) and the removed bodies' rows are NaN.
 TEST_CASE("zone of interest: vedo-sim reports the removed bodies, the file stores them") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "vedo-test-zone";
+  // Per process: another build tree may run this test at the same time.
+  const fs::path dir = fs::temp_directory_path() / ("vedo-test-zone-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::string yaml = scene(true);
   yaml.replace(yaml.find("end_time: 1"), 11, "end_time: 0.2\n  output: {every: 0.05}");

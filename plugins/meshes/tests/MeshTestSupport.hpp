@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace meshtest {
@@ -26,10 +27,21 @@ struct Surface {
   std::vector<Tri> t;
 };
 
+// One folder per test process, removed when it ends: ctest runs the test
+// cases as separate processes in parallel, and two of them writing the same
+// box.obj read each other's half-written file.
 inline std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "vedo-meshes-test";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  struct Folder {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("vedo-meshes-test-" + std::to_string(::getpid()));
+    Folder() { std::filesystem::create_directories(path); }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder dir;
+  return (dir.path / name).string();
 }
 
 inline std::string writeObj(const Surface& s, const std::string& name) {
