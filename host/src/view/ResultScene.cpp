@@ -60,9 +60,9 @@ ResultScene readResultScene(const std::string& path, std::size_t maxFrames, std:
 
   // Walls: their rows are drawn as triangles, not as spheres.
   std::vector<std::uint8_t> isWall(std::size_t(n), 0);
-  std::vector<std::int64_t> wallBlockOfFrame;
+  bool walls = false;
   std::size_t wallBlocks = 0;
-  h5::Dataset pointSet;
+  h5::Dataset pointSet, blockSet;
   if (f.exists("walls")) {
     h5::Group w = group(src, f, "", "walls");
     const h5::Dataset rowSet = need(src, w, "/walls", "rows", Kind::Signed, {}, 0);
@@ -78,8 +78,9 @@ ResultScene readResultScene(const std::string& path, std::size_t maxFrames, std:
     const h5::Dataset triSet = need(src, w, "/walls", "triangles", Kind::Signed, {3}, 0);
     pointSet = need(src, w, "/walls", "points", Kind::Real, {hsize_t(s.wallVertices), 3}, 0);
     wallBlocks = std::size_t(pointSet.dims()[0]);
-    const h5::Dataset fpSet = need(src, w, "/walls", "frame_points", Kind::Signed, {}, 0);
-    s.fileFrames = std::min<std::size_t>(s.fileFrames, std::size_t(fpSet.dims()[0]));
+    blockSet = need(src, w, "/walls", "frame_points", Kind::Signed, {}, 0);
+    walls = true;
+    s.fileFrames = std::min<std::size_t>(s.fileFrames, std::size_t(blockSet.dims()[0]));
     if (s.fileFrames == 0) bad(src, "it holds no frames yet");
     const hsize_t tris = triSet.dims()[0];
     if (3 * tris + 3 * s.wallVertices > maxFloats / 2)
@@ -92,12 +93,6 @@ ResultScene readResultScene(const std::string& path, std::size_t maxFrames, std:
                      std::to_string(s.wallVertices) + " (exclusive)");
       s.triangles.push_back(std::uint32_t(v));
     }
-    wallBlockOfFrame =
-        readRows<std::int64_t>(src, fpSet, "/walls/frame_points", 0, hsize_t(s.fileFrames));
-    for (std::int64_t b : wallBlockOfFrame)
-      if (b < 0 || std::uint64_t(b) >= wallBlocks)
-        bad(src, "/walls/frame_points holds block " + std::to_string(b) + "; /walls/points has " +
-                     std::to_string(wallBlocks));
   }
 
   std::vector<std::size_t> drawn;
@@ -119,7 +114,10 @@ ResultScene readResultScene(const std::string& path, std::size_t maxFrames, std:
                  std::to_string(maxFloats / 8) + " (use ParaView for larger runs)");
   const std::size_t fit = std::max<std::size_t>(1, (maxFloats / 2) / perFrame);
   s.frames = spread(s.fileFrames, std::min(maxFrames, fit));
-  const auto times = readRows<double>(src, timeSet, "/series/time", 0, hsize_t(s.fileFrames));
+  // Only the frames shown are read: an extent in the file bounds nothing.
+  std::vector<double> times;
+  for (std::uint64_t t : s.frames)
+    times.push_back(readRows<double>(src, timeSet, "/series/time", t, 1)[0]);
 
   // The centre and size from the last frame's bodies and walls.
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -139,8 +137,14 @@ ResultScene readResultScene(const std::string& path, std::size_t maxFrames, std:
   }
   std::vector<double> blockPoints;
   std::vector<std::int64_t> blocksUsed;
-  if (!wallBlockOfFrame.empty()) {
-    for (std::uint64_t t : s.frames) blocksUsed.push_back(wallBlockOfFrame[t]);
+  if (walls) {
+    for (std::uint64_t t : s.frames) {
+      const std::int64_t b = readRows<std::int64_t>(src, blockSet, "/walls/frame_points", t, 1)[0];
+      if (b < 0 || std::uint64_t(b) >= wallBlocks)
+        bad(src, "/walls/frame_points holds block " + std::to_string(b) + "; /walls/points has " +
+                     std::to_string(wallBlocks));
+      blocksUsed.push_back(b);
+    }
     std::vector<std::int64_t> distinct = blocksUsed;
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
@@ -166,7 +170,7 @@ ResultScene readResultScene(const std::string& path, std::size_t maxFrames, std:
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (std::size_t i = 0; i < s.frames.size(); ++i) {
-    s.time.push_back(times[s.frames[i]]);
+    s.time.push_back(times[i]);
     for (std::size_t k : drawn) {
       const Vec3 p(pos[i][3 * k], pos[i][3 * k + 1], pos[i][3 * k + 2]);
       const Vec3 v(vel[i][3 * k], vel[i][3 * k + 1], vel[i][3 * k + 2]);
